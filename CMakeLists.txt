@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(sphWaveFoam VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the solver is useless at -O0.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(SWF_NATIVE "Tune for the build machine's processor (-march=native)" ON)
+option(SWF_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SWF_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+if(SWF_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+# Every executable lands in one folder that etc/RunFunctions puts on PATH.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_subdirectory(src)
+add_subdirectory(applications)
+
+if(SWF_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(SWF_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,149 @@
+#pragma once
+// An OpenFOAM-syntax dictionary: the case's configuration files.
+//
+// Syntax accepted (the subset of OpenFOAM's that this project writes and ships,
+// every file of which foamDictionary also reads):
+//   FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }
+//   keyword value;            value: number, word, "string", or a list
+//   keyword ( 1 2 3 );        lists, nested: ( (0 0 0) (1 0 0) )
+//   keyword (0 -9.81 0);      a vector is a list of 3 numbers
+//   name { ... }              sub-dictionary (keys keep the order of the file)
+//   // and /* */ comments
+//   #include "file"           relative to the including file's folder
+//   $name  $sub.name  $:top.sub.name   substitution, searched from the current
+//                             scope outwards ($:... from the top); `$dict;` as an
+//                             entry merges that dictionary's entries here
+//
+// Reading is strict: a missing ';' or '}' is an error with the file and line.
+// Look-ups record every keyword the reader asked for (found or defaulted);
+// checkNoUnknownKeys() then reports any keyword the file has that no one asked
+// for, with the nearest asked-for keyword as a suggestion.
+
+#include <array>
+#include <filesystem>
+#include <iosfwd>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "error.H"
+
+namespace swf {
+
+class Dictionary;
+
+// A primitive value: number, word, string or list of values.
+struct Token
+{
+    enum class Kind { number, word, string, list };
+    Kind kind = Kind::word;
+    double number = 0;          // Kind::number
+    bool isInteger = false;     // number written without '.', 'e'
+    std::string text;           // Kind::word / string (unquoted), and the original spelling of a number
+    std::vector<Token> list;    // Kind::list
+    int line = 0;
+
+    static Token makeNumber(double v);
+    static Token makeWord(std::string w);
+    static Token makeString(std::string s);
+    static Token makeList(std::vector<Token> items);
+};
+
+// One entry of a dictionary: a value (one or more tokens before ';') or a sub-dictionary.
+struct Entry
+{
+    std::string keyword;
+    int line = 0;
+    std::vector<Token> tokens;              // for a value entry
+    std::shared_ptr<Dictionary> dict;       // for a sub-dictionary entry
+    bool isDict() const { return static_cast<bool>(dict); }
+};
+
+class Dictionary
+{
+public:
+    Dictionary() = default;
+
+    // Parse a file (the FoamFile header is read and kept apart from the entries).
+    // Throws FatalError naming the file if it is missing or malformed.
+    static Dictionary read(const std::filesystem::path& file);
+    // Parse text; `sourceName` is used in messages and `includeDir` resolves #include.
+    static Dictionary parse(const std::string& text, const std::string& sourceName,
+                            const std::filesystem::path& includeDir = ".");
+
+    // -- Look-up ------------------------------------------------------------------
+    bool found(const std::string& keyword) const;       // records the keyword as known
+    bool isDict(const std::string& keyword) const;
+    const Dictionary& subDict(const std::string& keyword) const;        // error if missing
+    // Sub-dictionary if present, otherwise an empty dictionary with this one's file name.
+    const Dictionary& subDictOrEmpty(const std::string& keyword) const;
+
+    // Typed look-up. Supported T: double, float, int, long, std::size_t, bool
+    // (true/false/on/off/yes/no), std::string (a word or a string),
+    // std::vector<double>, std::vector<std::string>, std::array<double,2>, std::array<double,3>,
+    // std::vector<std::array<double,2>>, std::vector<std::array<double,3>>.
+    // A wrong type or a missing keyword is a FatalError naming file, line and keyword.
+    template<class T> T get(const std::string& keyword) const;
+    template<class T> T getOrDefault(const std::string& keyword, const T& deflt) const;
+
+    // A word that must be one of `valid`; otherwise an error listing them.
+    std::string getWord(const std::string& keyword, const std::vector<std::string>& valid) const;
+    std::string getWordOrDefault(const std::string& keyword, const std::vector<std::string>& valid,
+                                 const std::string& deflt) const;
+
+    // Keywords in file order, and the raw entries.
+    std::vector<std::string> keys() const;
+    const Entry* findEntry(const std::string& keyword) const;   // nullptr if absent
+
+    // -- Checks -------------------------------------------------------------------
+    // Throws if the file has a keyword that was never looked up:
+    // "system/sphSchemes:12: unknown keyword 'shiftng' in shifting; did you mean 'shifting'?"
+    // Applies to this dictionary only (sub-dictionaries check themselves).
+    void checkNoUnknownKeys() const;
+    // Same, with an explicit list of the valid keywords (recorded as known first).
+    void checkKeys(const std::vector<std::string>& valid) const;
+
+    // A FatalError at this keyword's line: "file:line: keyword 'k': message".
+    [[noreturn]] void error(const std::string& keyword, const std::string& message) const;
+    const std::string& fileName() const { return fileName_; }
+    int lineOf(const std::string& keyword) const;       // 0 if absent
+    int startLine() const { return startLine_; }        // line of the opening '{' (0 for a file)
+    const std::string& name() const { return name_; }   // keyword of a sub-dictionary, "" for a file
+
+    // -- Building and writing -----------------------------------------------------
+    void set(const std::string& keyword, const Token& value);     // replaces or appends
+    void set(const std::string& keyword, double value);
+    void set(const std::string& keyword, const std::string& word);
+    void set(const std::string& keyword, const std::array<double,3>& v);
+    void set(const std::string& keyword, const std::vector<double>& v);
+    Dictionary& addSubDict(const std::string& keyword);          // replaces or appends
+    void remove(const std::string& keyword);
+
+    // Write as an OpenFOAM file: banner comment, FoamFile header (class dictionary,
+    // object `objectName`, location when non-empty), entries, end banner.
+    void writeFile(std::ostream& os, const std::string& objectName, const std::string& location = "") const;
+    // Entries only, indented.
+    void write(std::ostream& os, int indent = 0) const;
+    // Atomic write (temporary file in the same folder, then rename).
+    void writeFile(const std::filesystem::path& file, const std::string& location = "") const;
+
+    const Dictionary* parent() const { return parent_; }
+
+private:
+    friend class DictionaryParser;
+    std::vector<Entry> entries_;
+    std::string fileName_;
+    std::string name_;
+    int startLine_ = 0;
+    const Dictionary* parent_ = nullptr;
+    mutable std::set<std::string> asked_;
+    void reparent();
+};
+
+// Format a token or value list the OpenFOAM way ("(0 -9.81 0)", "1e-06", "word", "\"str\"").
+std::string toString(const Token& t);
+
+} // namespace swf

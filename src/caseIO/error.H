@@ -1,0 +1,26 @@
+#pragma once
+// Errors that stop an application with a message a user can act on.
+// Every message says where (file and line of the dictionary, or the file
+// that is missing) and what to do.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace swf {
+
+class FatalError : public std::runtime_error
+{
+public:
+    explicit FatalError(const std::string& message) : std::runtime_error(message) {}
+};
+
+// Throws a FatalError; the message is prefixed with "file:line: " when a line is known (> 0).
+[[noreturn]] void fatal(const std::string& message);
+[[noreturn]] void fatalIn(const std::string& file, int line, const std::string& message);
+
+// The candidate closest to `word` by edit distance, or "" if none is reasonably close
+// (distance > max(2, word.size()/3)). Used for "did you mean" hints.
+std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates);
+
+} // namespace swf
