@@ -1,0 +1,1 @@
+swf_add_test(testParticleIO SOURCES testParticleIO.C LIBS swfParticles)
