@@ -50,6 +50,9 @@ private:
     std::filesystem::path caseDir_ = ".";
     TimeSelection timeSelection_;
     bool timeOptions_ = false;
+    std::string commandLine_;         // argv joined, for the banner's "Exec" line
+
+    void printUsage(std::ostream& os, bool full) const;
 };
 
 } // namespace swf
