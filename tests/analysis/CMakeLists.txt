@@ -1,0 +1,3 @@
+swf_add_test(testAnalysis
+  SOURCES testSpectrum.C testResample.C testZeroCrossing.C testReflection.C testWindow.C
+  LIBS swfAnalysis swfWaves)
