@@ -13,6 +13,9 @@
 //   $name  $sub.name  $:top.sub.name   substitution, searched from the current
 //                             scope outwards ($:... from the top); `$dict;` as an
 //                             entry merges that dictionary's entries here
+//                             (OpenFOAM does not search outwards for the `a` of
+//                             `$a.b`: shipped files should write $..a.b or $:a.b)
+//   a repeated keyword replaces the earlier value in place; dictionaries merge
 //
 // Reading is strict: a missing ';' or '}' is an error with the file and line.
 // Look-ups record every keyword the reader asked for (found or defaulted);
@@ -57,6 +60,7 @@ struct Entry
 {
     std::string keyword;
     int line = 0;
+    std::string file;                       // where it was read (an #include'd file may differ from the dictionary's)
     std::vector<Token> tokens;              // for a value entry
     std::shared_ptr<Dictionary> dict;       // for a sub-dictionary entry
     bool isDict() const { return static_cast<bool>(dict); }
@@ -66,6 +70,13 @@ class Dictionary
 {
 public:
     Dictionary() = default;
+    // Copies are deep (sub-dictionaries are copied, not shared) and every parent()
+    // points into the copy. A copy or move constructed stands alone (parent() ==
+    // nullptr); assigning into a sub-dictionary keeps its place in its tree.
+    Dictionary(const Dictionary& other);
+    Dictionary(Dictionary&& other) noexcept;
+    Dictionary& operator=(const Dictionary& other);
+    Dictionary& operator=(Dictionary&& other) noexcept;
 
     // Parse a file (the FoamFile header is read and kept apart from the entries).
     // Throws FatalError naming the file if it is missing or malformed.
@@ -112,6 +123,8 @@ public:
     int lineOf(const std::string& keyword) const;       // 0 if absent
     int startLine() const { return startLine_; }        // line of the opening '{' (0 for a file)
     const std::string& name() const { return name_; }   // keyword of a sub-dictionary, "" for a file
+    // The file's FoamFile header (version, format, class, object...), nullptr if it has none.
+    const Dictionary* header() const { return header_.get(); }
 
     // -- Building and writing -----------------------------------------------------
     void set(const std::string& keyword, const Token& value);     // replaces or appends
@@ -125,7 +138,7 @@ public:
     // Write as an OpenFOAM file: banner comment, FoamFile header (class dictionary,
     // object `objectName`, location when non-empty), entries, end banner.
     void writeFile(std::ostream& os, const std::string& objectName, const std::string& location = "") const;
-    // Entries only, indented.
+    // Entries only, indented by `indent` levels of 4 spaces.
     void write(std::ostream& os, int indent = 0) const;
     // Atomic write (temporary file in the same folder, then rename).
     void writeFile(const std::filesystem::path& file, const std::string& location = "") const;
@@ -140,6 +153,9 @@ private:
     int startLine_ = 0;
     const Dictionary* parent_ = nullptr;
     mutable std::set<std::string> asked_;
+    std::shared_ptr<Dictionary> header_;                 // FoamFile, kept out of entries_
+    // Empty stand-ins handed out by subDictOrEmpty(), so the reference stays valid.
+    mutable std::map<std::string, std::shared_ptr<Dictionary>> emptySubDicts_;
     void reparent();
 };
 
