@@ -49,7 +49,7 @@ struct SpectralPeak
 // the windowed DTFT with its image correction) over +-1 padded bin with a
 // golden-section search (Kiefer 1953) to 1e-12 relative. Recovers f to
 // ~1e-8 relative for a clean sine of >= 5 periods (the bin width 1/(N dt) is 20 %),
-// and to ~1e-4 with white noise of 10 % of a over 20 periods (see the tests).
+// and to ~2e-4 (a to ~0.6 %) with white noise of 10 % of a over 20 periods (see the tests).
 SpectralPeak dominantFrequency(std::span<const double> x, double dt, const SpectrumOptions& options = {});
 
 struct HarmonicAmplitudes
