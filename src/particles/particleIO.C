@@ -322,19 +322,26 @@ ParticleSet readParticleTime(const fs::path& caseDir, const std::string& timeNam
     return readParticlesVtp(caseDir / timeName / "particles.vtp", time);
 }
 
-void updatePvd(const fs::path& caseDir)
+fs::path pvdFile(const fs::path& caseDir)
 {
     std::error_code ec;
     fs::path full = fs::weakly_canonical(fs::absolute(caseDir, ec), ec);
     if (full.empty()) full = fs::absolute(caseDir);
+    if (full.filename().empty()) full = full.parent_path();
     std::string caseName = full.filename().string();
     if (caseName.empty()) caseName = "case";
+    return full / (caseName + ".pvd");
+}
+
+void updatePvd(const fs::path& caseDir)
+{
+    std::error_code ec;
 
     std::vector<TimeFolder> withParticles;
     for (const TimeFolder& t : listTimes(caseDir))
         if (fs::is_regular_file(caseDir / t.name / "particles.vtp", ec)) withParticles.push_back(t);
 
-    writeAtomically(caseDir / (caseName + ".pvd"), [&](std::ostream& os) {
+    writeAtomically(pvdFile(caseDir), [&](std::ostream& os) {
         os << "<?xml version=\"1.0\"?>\n"
            << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\""
            << (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian")

@@ -34,6 +34,9 @@ ParticleSet readParticleTime(const std::filesystem::path& caseDir, const std::st
 void writeParticlesVtp(const std::filesystem::path& file, const ParticleSet& particles, double time);
 ParticleSet readParticlesVtp(const std::filesystem::path& file, double* time = nullptr);
 
+// <case>/<caseName>.pvd, absolute (caseName: the case folder's name, also for ".").
+std::filesystem::path pvdFile(const std::filesystem::path& caseDir);
+
 // Rewrite <case>/<caseName>.pvd from the time folders that hold particles.vtp.
 void updatePvd(const std::filesystem::path& caseDir);
 

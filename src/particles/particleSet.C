@@ -17,14 +17,14 @@ void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::ve
 void ParticleSet::resize(std::size_t n)
 {
     x.resize(n); z.resize(n); u.resize(n); w.resize(n);
-    rho.resize(n); p.resize(n); mass.resize(n); z0.resize(n);
+    rho.resize(n); p.resize(n); mass.resize(n); x0.resize(n); z0.resize(n);
     id.resize(n); type.resize(n); bodyId.resize(n, -1);
 }
 
 void ParticleSet::reserve(std::size_t n)
 {
     x.reserve(n); z.reserve(n); u.reserve(n); w.reserve(n);
-    rho.reserve(n); p.reserve(n); mass.reserve(n); z0.reserve(n);
+    rho.reserve(n); p.reserve(n); mass.reserve(n); x0.reserve(n); z0.reserve(n);
     id.reserve(n); type.reserve(n); bodyId.reserve(n);
 }
 
@@ -34,7 +34,7 @@ std::size_t ParticleSet::add(double px, double pz, ParticleType t, std::int32_t 
 {
     const std::size_t i = size();
     x.push_back(px); z.push_back(pz); u.push_back(0); w.push_back(0);
-    rho.push_back(0); p.push_back(0); mass.push_back(0); z0.push_back(pz);
+    rho.push_back(0); p.push_back(0); mass.push_back(0); x0.push_back(px); z0.push_back(pz);
     id.push_back(std::int64_t(i)); type.push_back(std::uint8_t(t)); bodyId.push_back(body);
     return i;
 }
@@ -48,7 +48,7 @@ void ParticleSet::reorder(const std::vector<std::uint32_t>& order)
 {
     std::vector<double> sd;
     permute(x, order, sd); permute(z, order, sd); permute(u, order, sd); permute(w, order, sd);
-    permute(rho, order, sd); permute(p, order, sd); permute(mass, order, sd); permute(z0, order, sd);
+    permute(rho, order, sd); permute(p, order, sd); permute(mass, order, sd); permute(x0, order, sd); permute(z0, order, sd);
     std::vector<std::int64_t> si; permute(id, order, si);
     std::vector<std::uint8_t> st; permute(type, order, st);
     std::vector<std::int32_t> sb; permute(bodyId, order, sb);

@@ -26,7 +26,8 @@ struct ParticleSet
     std::vector<double> rho;           // density [kg/m^3]
     std::vector<double> p;             // pressure [Pa]
     std::vector<double> mass;          // mass per unit width [kg/m]
-    std::vector<double> z0;            // initial height (energy reference, eq. 22) [m]
+    std::vector<double> x0, z0;        // initial position: the energy reference of eq. 22 (z0)
+                                       // and a moving body's reference pose [m]
     std::vector<std::int64_t> id;
     std::vector<std::uint8_t> type;    // ParticleType
     std::vector<std::int32_t> bodyId;  // index into bodyNames, -1 when not a body particle

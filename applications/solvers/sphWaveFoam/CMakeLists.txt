@@ -1,0 +1,2 @@
+add_executable(sphWaveFoam sphWaveFoam.C progressLog.C)
+target_link_libraries(sphWaveFoam PRIVATE swfFunctionObjects)

@@ -1,0 +1,110 @@
+#include "progressLog.H"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <iostream>
+
+namespace swf {
+
+namespace {
+std::string duration(double s)
+{
+    if (!std::isfinite(s) || s < 0) return "?";
+    std::ostringstream os;
+    const long t = long(std::llround(s));
+    if (t >= 3600) os << t / 3600 << "h" << std::setw(2) << std::setfill('0') << (t % 3600) / 60 << "m";
+    else if (t >= 60) os << t / 60 << "m" << std::setw(2) << std::setfill('0') << t % 60 << "s";
+    else os << std::fixed << std::setprecision(1) << s << "s";
+    return os.str();
+}
+} // namespace
+
+ProgressLog::ProgressLog(std::ostream& os, const SphCase& tank, const SphSolver& solver, double interval)
+    : os_(os), tank_(tank), solver_(solver), interval_(interval)
+{
+    start_ = lastLine_ = std::chrono::steady_clock::now();
+    startTime_ = tank.runTime->value();
+    const ParticleSet& P = solver.particles();
+    os_ << "Particles " << P.size() << " (fluid " << P.count(ParticleType::fluid) << ", wall "
+        << P.count(ParticleType::wall) << ", body " << P.count(ParticleType::body) << "), dx = " << P.dx
+        << " m, h = " << solver.h() << " m, support " << solver.support() << " m\n";
+    os_ << "Schemes (system/sphSchemes)\n" << tank.schemes.summary();
+    for (const auto& b : solver.bodies()) b->report(os_);
+    const double g = std::hypot(tank.properties.gx, tank.properties.gz);
+    const double c0 = solver.c0();
+    os_ << "Sound speed c0 = " << c0 << " m/s";
+    if (tank.properties.stillWaterLevel > 0)
+    {
+        const double d = tank.properties.stillWaterLevel;
+        const double compression = g * d / (c0 * c0);
+        os_ << "; hydrostatic compression at the bottom rho0 g d/(rho0 c0^2) = " << compression * 100 << " %";
+        if (compression > 0.01)
+            os_ << "\n    warning: above 1 %: c0 is too small for this depth (c0 >= 10 sqrt(g d) = " << 10 * std::sqrt(g * d)
+                << " m/s)";
+    }
+    os_ << "\n";
+    os_ << (tank.restart ? "Restart" : "Start") << " at time " << tank.runTime->timeName() << " (step "
+        << tank.runTime->timeIndex() << "), end time " << tank.runTime->endTime() << " s\n\n";
+}
+
+double ProgressLog::wallSeconds() const
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void ProgressLog::step(double dt)
+{
+    ++steps_;
+    lastDt_ = dt;
+    const auto now = std::chrono::steady_clock::now();
+    if (steps_ == 1 || std::chrono::duration<double>(now - lastLine_).count() >= interval_ || !tank_.runTime->running())
+    {
+        lastLine_ = now;
+        line();
+    }
+}
+
+void ProgressLog::line()
+{
+    const RunTime& rt = *tank_.runTime;
+    const double wall = wallSeconds();
+    const double rate = steps_ * double(solver_.particles().size()) / std::max(wall, 1e-9);
+    const double simulated = rt.value() - startTime_;
+    const double eta = simulated > 0 ? wall * (rt.endTime() - rt.value()) / simulated : NAN;
+    const double vmax = solver_.maxSpeed();
+    os_ << "Step " << rt.timeIndex() << "  t = " << std::setprecision(6) << rt.value() << " s  dt = "
+        << std::setprecision(3) << lastDt_ << " s  wall " << duration(wall) << "  " << std::setprecision(3) << rate
+        << " particle-steps/s  left " << duration(eta) << "  |v|max " << vmax << " m/s  Ma " << vmax / solver_.c0()
+        << "  max|rho/rho0-1| " << solver_.maxDensityDeviation() << "  free surface " << solver_.freeSurfaceCount()
+        << std::endl;
+}
+
+void ProgressLog::blowUp(const BlowUp& b, double dt) const
+{
+    const RunTime& rt = *tank_.runTime;
+    std::cerr << "\n--> sphWaveFoam: the run blew up at step " << rt.timeIndex() << ", time " << rt.value()
+              << " s (dt = " << dt << " s): particle " << b.particleId << " at (" << b.x << ", " << b.z
+              << "): " << b.reason << ".\n    The last good time folder is kept; nothing after it was written.\n"
+              << "    Try a smaller CFL, a larger sound-speed coefficient, or more corrections in system/sphSchemes.\n";
+}
+
+void ProgressLog::finish() const
+{
+    const double wall = wallSeconds();
+    const std::size_t n = solver_.particles().size();
+    os_ << "\nEnd: " << steps_ << " steps in " << duration(wall) << ", " << std::setprecision(4)
+        << 1000 * wall / std::max(1L, steps_) << " ms per step, " << steps_ * double(n) / std::max(wall, 1e-9)
+        << " particle-steps/s (" << n << " particles)\n";
+    double total = 0;
+    for (double s : solver_.phaseSeconds()) total += s;
+    os_ << "Time per phase:\n";
+    for (int p = 0; p < SphSolver::nPhases; ++p)
+        os_ << "    " << std::left << std::setw(18) << SphSolver::phaseName(p) << std::right << std::setw(8)
+            << std::setprecision(3) << solver_.phaseSeconds()[std::size_t(p)] << " s  " << std::setw(5)
+            << std::setprecision(3) << 100 * solver_.phaseSeconds()[std::size_t(p)] / std::max(wall, 1e-9) << " %\n";
+    os_ << "    " << std::left << std::setw(18) << "other (output...)" << std::right << std::setw(8)
+        << std::setprecision(3) << wall - total << " s\n";
+}
+
+} // namespace swf

@@ -1,0 +1,3 @@
+add_library(swfFunctionObjects STATIC surfaceElevation.C functionObjectList.C waveGauges.C)
+target_include_directories(swfFunctionObjects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swfFunctionObjects PUBLIC swfSph OpenMP::OpenMP_CXX)

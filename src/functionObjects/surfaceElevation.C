@@ -1,0 +1,63 @@
+#include "surfaceElevation.H"
+
+#include <cmath>
+#include <limits>
+
+namespace swf {
+
+SurfaceElevation::SurfaceElevation(const KernelChoice& kernel, double dx, double stillWaterLevel)
+    : kernel_(kernel), dx_(dx), stillWaterLevel_(stillWaterLevel) {}
+
+std::optional<double> SurfaceElevation::surfaceHeight(const ParticleSet& P, double xg) const
+{
+    return std::visit([&](const auto& kernel) -> std::optional<double> {
+        const double support = kernel.support();
+        std::vector<double> cx, cz, cv;
+        double zTop = -std::numeric_limits<double>::max(), zBottom = std::numeric_limits<double>::max();
+        for (std::size_t j = 0; j < P.size(); ++j)
+        {
+            if (P.type[j] != std::uint8_t(ParticleType::fluid) || std::abs(P.x[j] - xg) >= support) continue;
+            cx.push_back(P.x[j] - xg);
+            cz.push_back(P.z[j]);
+            cv.push_back(P.mass[j] / P.rho[j]);
+            zTop = std::max(zTop, P.z[j]);
+            zBottom = std::min(zBottom, P.z[j]);
+        }
+        if (cx.empty()) return std::nullopt;
+        const auto fraction = [&](double z) {
+            double c = 0;
+            for (std::size_t k = 0; k < cx.size(); ++k)
+            {
+                const double ez = cz[k] - z;
+                const double r2 = cx[k] * cx[k] + ez * ez;
+                if (r2 < support * support) c += cv[k] * kernel.W(std::sqrt(r2));
+            }
+            return c;
+        };
+        const double dz = 0.25 * dx_;
+        double zAbove = zTop + support, cAbove = fraction(zAbove);
+        for (double z = zAbove - dz; z >= zBottom - support; z -= dz)
+        {
+            const double c = fraction(z);
+            if (c >= 0.5)
+            {
+                // Linear interpolation of c = 1/2 between z and the sample above.
+                return z + (c - 0.5) / (c - cAbove) * dz;
+            }
+            zAbove = z;
+            cAbove = c;
+        }
+        return std::nullopt;
+    }, kernel_);
+}
+
+std::vector<double> SurfaceElevation::elevations(const ParticleSet& P, const std::vector<double>& xGauges) const
+{
+    std::vector<double> eta(xGauges.size(), std::numeric_limits<double>::quiet_NaN());
+#pragma omp parallel for schedule(dynamic)
+    for (std::size_t g = 0; g < xGauges.size(); ++g)
+        if (const auto z = surfaceHeight(P, xGauges[g])) eta[g] = *z - stillWaterLevel_;
+    return eta;
+}
+
+} // namespace swf

@@ -1,0 +1,40 @@
+#pragma once
+// Kernel gradient correction, chosen in system/sphSchemes:
+//
+//   kernelGradientCorrection { type bonetLok; minDeterminant 0.1; }     // or: type none;
+//
+// bonetLok (Bonet & Lok 1999, physics.md eqs. 13-14): grad~_i W_ij = L_i grad_i W_ij with
+//   L_i = [ - sum_j V_j r_ij (x) grad_i W_ij ]^-1,   V_j = 1 / sum_k W_jk,
+// so that the gradient of a linear field is exact. The bracket is symmetric (radial
+// kernel), so L is stored as (Lxx, Lxz, Lzz). Where it is ill-conditioned (det below
+// minDeterminant; about 1 for a full support) or the particle is on the free surface,
+// L falls back to the identity.
+// none: grad~ = grad, and the L arrays are never built nor read.
+
+#include <vector>
+
+namespace swf {
+
+struct NoKernelGradientCorrection
+{
+    static constexpr const char* typeName = "none";
+    static constexpr bool enabled = false;
+};
+
+struct BonetLokCorrection
+{
+    static constexpr const char* typeName = "bonetLok";
+    static constexpr bool enabled = true;
+    double minDeterminant = 0.1;
+};
+
+// Corrected gradient components from L (xx, xz, zz) and the plain gradient (gx, gz).
+inline void applyCorrection(double Lxx, double Lxz, double Lzz, double& gx, double& gz)
+{
+    const double cx = Lxx * gx + Lxz * gz;
+    const double cz = Lxz * gx + Lzz * gz;
+    gx = cx;
+    gz = cz;
+}
+
+} // namespace swf

@@ -1,0 +1,138 @@
+#pragma once
+// The pair passes of a step: each is "for every particle i, for every neighbour j,
+// apply this equation", written once over contiguous arrays and instantiated for the
+// combination of policies that system/sphSchemes chose (see sphSchemes.H). A policy
+// that is off is a type whose branch `if constexpr` removes: nothing of it is left
+// in the loop.
+
+#include <cmath>
+
+#include "cellList.H"
+#include "equationOfState.H"
+#include "particleSet.H"
+#include "sphFields.H"
+#include "sphSchemes.H"
+
+namespace swf::pairPasses {
+
+// Kernel sums (physics.md eqs. 14-16): V_i = 1/sum_j W_ij, N_i, and, with the Shepard
+// filter, rho^_i = sum_j rho_j W_ij / sum_j W_ij (self term included in all sums).
+// Returns the largest N over fluid particles.
+template<class Kernel, class Filter>
+std::uint32_t kernelSums(const Kernel& kernel, const NeighbourList& nl, const ParticleSet& P, SphFields& f)
+{
+    const std::size_t n = P.size();
+    const double W0 = kernel.W(0.0), support2 = kernel.support() * kernel.support();
+    const double* x = P.x.data();
+    const double* z = P.z.data();
+    const double* rho = P.rho.data();
+    std::uint32_t nMax = 0;
+#pragma omp parallel for schedule(static) reduction(max : nMax)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        double sumW = W0, sumRhoW = W0 * rho[i];
+        std::uint32_t count = 1;
+        for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp)
+        {
+            const std::uint32_t j = *jp;
+            const double ex = x[i] - x[j], ez = z[i] - z[j];
+            const double r2 = ex * ex + ez * ez;
+            const double w = kernel.W(std::sqrt(r2));
+            sumW += w;
+            count += (r2 < support2);
+            if constexpr (Filter::enabled) sumRhoW += w * rho[j];
+        }
+        f.V[i] = 1.0 / sumW;
+        f.N[i] = count;
+        if constexpr (Filter::enabled) f.rhoFiltered[i] = sumRhoW / sumW;
+        if (P.type[i] == std::uint8_t(ParticleType::fluid)) nMax = std::max(nMax, count);
+    }
+    return nMax;
+}
+
+// Continuity and momentum (physics.md eqs. 10-13):
+//   drho_i/dt = sum_j m_j v_ij . grad~_i W_ij
+//   dv_i/dt   = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad~_i W_ij + g
+// with grad~ = L_i grad when the correction is on. Fluid particles get both; boundary
+// particles of the dynamic wall treatment get the continuity equation only.
+template<class Kernel, class Correction, class Viscosity>
+void forces(const Kernel& kernel, const Correction& correction, const Viscosity& viscosity,
+            const NeighbourList& nl, const ParticleSet& P, SphFields& f, double gx, double gz,
+            bool boundaryContinuity)
+{
+    const std::size_t n = P.size();
+    const double* x = P.x.data();
+    const double* z = P.z.data();
+    const double* u = P.u.data();
+    const double* w = P.w.data();
+    const double* rho = P.rho.data();
+    const double* p = P.p.data();
+    const double* m = P.mass.data();
+    const double* V = f.V.data();
+    const double* uv = f.uVisc.data();
+    const double* wv = f.wVisc.data();
+    const double* c = f.c.data();
+    const double rTiny = 1e-12 * kernel.h;
+
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const bool fluid = P.type[i] == std::uint8_t(ParticleType::fluid);
+        if (!fluid && !boundaryContinuity) continue;
+
+        // L_i (eq. 14), guarded: identity on the free surface or when ill-conditioned.
+        double Lxx = 1, Lxz = 0, Lzz = 1;
+        if constexpr (Correction::enabled)
+        {
+            if (fluid && !f.freeSurface[i])
+            {
+                double Mxx = 0, Mxz = 0, Mzz = 0;
+                for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp)
+                {
+                    const std::uint32_t j = *jp;
+                    const double ex = x[i] - x[j], ez = z[i] - z[j];
+                    const double F = kernel.gradFactor(std::sqrt(ex * ex + ez * ez) + rTiny);
+                    const double s = -V[j] * F;
+                    Mxx += s * ex * ex;
+                    Mxz += s * ex * ez;
+                    Mzz += s * ez * ez;
+                }
+                const double det = Mxx * Mzz - Mxz * Mxz;
+                if (det > correction.minDeterminant)
+                {
+                    Lxx = Mzz / det;
+                    Lxz = -Mxz / det;
+                    Lzz = Mxx / det;
+                }
+            }
+            f.Lxx[i] = Lxx; f.Lxz[i] = Lxz; f.Lzz[i] = Lzz;
+        }
+
+        const double pOverRho2I = p[i] / (rho[i] * rho[i]);
+        double dRho = 0, accX = 0, accZ = 0;
+        for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp)
+        {
+            const std::uint32_t j = *jp;
+            const double ex = x[i] - x[j], ez = z[i] - z[j];
+            const double r2 = ex * ex + ez * ez;
+            const double F = kernel.gradFactor(std::sqrt(r2) + rTiny);
+            double gX = F * ex, gZ = F * ez;
+            if constexpr (Correction::enabled) applyCorrection(Lxx, Lxz, Lzz, gX, gZ);
+
+            dRho += m[j] * ((u[i] - u[j]) * gX + (w[i] - w[j]) * gZ);
+            if (fluid)
+            {
+                PairState s{(uv[i] - uv[j]) * ex + (wv[i] - wv[j]) * ez, r2, rho[i], rho[j], 0, 0};
+                if constexpr (Viscosity::needsSoundSpeed) { s.cI = c[i]; s.cJ = c[j]; }
+                const double coef = m[j] * (pOverRho2I + p[j] / (rho[j] * rho[j]) + viscosity.Pi(s));
+                accX -= coef * gX;
+                accZ -= coef * gZ;
+            }
+        }
+        f.drhodt[i] = dRho;
+        f.ax[i] = fluid ? accX + gx : 0.0;
+        f.az[i] = fluid ? accZ + gz : 0.0;
+    }
+}
+
+} // namespace swf::pairPasses

@@ -1,0 +1,61 @@
+#pragma once
+// Particle shifting (Xu, Stansby & Laurence 2009; Shadloo et al. 2012), physics.md eq. 17:
+//   dr_i = beta r0_i^2 v_max dt sum_j r_ij / r_ij^3,   r0_i = mean distance to the neighbours
+// applied to fluid particles after the position update (free-surface particles are
+// spared unless shiftFreeSurface); no property is interpolated afterwards.
+// Boundary particles are never shifted but count as neighbours.
+
+#include <cmath>
+
+#include "cellList.H"
+#include "particleSet.H"
+#include "sphFields.H"
+
+namespace swf {
+
+inline void shiftParticles(const NeighbourList& nl, ParticleSet& P, SphFields& f, double support, double beta,
+                           double vMax, double dt, bool shiftFreeSurface)
+{
+    const std::size_t n = P.size();
+    const double* x = P.x.data();
+    const double* z = P.z.data();
+    const double support2 = support * support;
+    const double scale = beta * vMax * dt;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        double sx = 0, sz = 0;
+        const bool shift = P.type[i] == std::uint8_t(ParticleType::fluid) && (shiftFreeSurface || !f.freeSurface[i]);
+        if (shift)
+        {
+            double sumR = 0;
+            int count = 0;
+            for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp)
+            {
+                const std::uint32_t j = *jp;
+                const double ex = x[i] - x[j], ez = z[i] - z[j];
+                const double r2 = ex * ex + ez * ez;
+                if (r2 >= support2 || r2 == 0) continue;
+                const double r = std::sqrt(r2);
+                sumR += r;
+                ++count;
+                const double inv3 = 1.0 / (r2 * r);
+                sx += ex * inv3;
+                sz += ez * inv3;
+            }
+            const double r0 = count ? sumR / count : 0.0;
+            sx *= scale * r0 * r0;
+            sz *= scale * r0 * r0;
+        }
+        f.scratchX[i] = sx;
+        f.scratchZ[i] = sz;
+    }
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        P.x[i] += f.scratchX[i];
+        P.z[i] += f.scratchZ[i];
+    }
+}
+
+} // namespace swf

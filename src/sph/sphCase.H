@@ -1,0 +1,45 @@
+#pragma once
+// A case as the solver reads it: the dictionaries of constant/ and system/, and the
+// particles of the start time.
+//
+//   constant/transportProperties   rho0 1000;  nu 1e-06;
+//   constant/g                     dimensions [0 1 -2 0 0 0 0]; value (0 0 -9.81);
+//   constant/waveProperties        wavemaker { type flap; ... }   (optional: flapWavemaker.H)
+//   system/sphSchemes              sphSchemes.H
+//   <startTime>/particles.vtp      from blockParticles, or a time the solver wrote
+//   <startTime>/uniform/time       written with every time; absent at a fresh start
+
+#include <filesystem>
+#include <memory>
+
+#include "dictionary.H"
+#include "particleSet.H"
+#include "runTime.H"
+#include "sphSolver.H"
+
+namespace swf {
+
+struct SphCase
+{
+    std::filesystem::path caseDir;
+    Dictionary controlDict;
+    SphSchemes schemes;
+    PhysicalProperties properties;
+    ParticleSet particles;
+    std::unique_ptr<RunTime> runTime;
+    bool restart = false;        // the start time was written by the solver
+    long startIndex = 0;
+
+    explicit SphCase(const std::filesystem::path& caseDir);
+
+    // The solver for this case (takes the wavemaker, built from constant/waveProperties).
+    std::unique_ptr<SphSolver> makeSolver();
+
+    // Writes the current time (particles + uniform/time) atomically and updates the .pvd.
+    void writeTime(const SphSolver& solver) const;
+
+private:
+    std::unique_ptr<Dictionary> waveProperties_;
+};
+
+} // namespace swf

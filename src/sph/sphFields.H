@@ -1,0 +1,35 @@
+#pragma once
+// Per-particle quantities that the method derives within a step (not state: they are
+// recomputed from the particles every step, so they need no reordering or restart).
+
+#include <cstdint>
+#include <vector>
+
+namespace swf {
+
+struct SphFields
+{
+    std::vector<double> V;               // volume 1 / sum_j W_ij (physics.md eq. 14)
+    std::vector<std::uint32_t> N;        // particles within the support, self included
+    std::vector<std::uint8_t> freeSurface;
+    std::vector<double> rhoFiltered;     // Shepard-filtered density (eq. 15)
+    std::vector<double> Lxx, Lxz, Lzz;   // kernel gradient correction (eq. 14)
+    std::vector<double> ax, az;          // dv/dt (eq. 11)
+    std::vector<double> drhodt;          // drho/dt (eq. 10)
+    std::vector<double> c;               // local sound speed, when the viscosity needs it
+    std::vector<double> uVisc, wVisc;    // velocity a neighbour shows the viscous term
+                                         // (the ghost velocity of an Adami wall; else u, w)
+    std::vector<double> uOld, wOld, rhoOld;   // state at t^n, kept through the step (eq. 18)
+    std::vector<double> scratchX, scratchZ;   // corrections computed before they are applied
+
+    void resize(std::size_t n)
+    {
+        for (auto* a : {&V, &rhoFiltered, &Lxx, &Lxz, &Lzz, &ax, &az, &drhodt, &c, &uVisc, &wVisc, &uOld, &wOld,
+                        &rhoOld, &scratchX, &scratchZ})
+            a->resize(n);
+        N.resize(n);
+        freeSurface.resize(n);
+    }
+};
+
+} // namespace swf

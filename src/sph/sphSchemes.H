@@ -1,0 +1,111 @@
+#pragma once
+// system/sphSchemes: every model and correction of the method, each chosen by name.
+//
+//   preset      paper;          // optional; the defaults below are then the paper's
+//   kernel      quintic;        // quintic | wendlandC2
+//   smoothingLengthRatio 1.33;  // h / dx
+//   massRule    constant;       // constant (m = rho dx^2 at start) | numberDensity (paper: m_i = rho_i / sum_j W_ij)
+//   kernelGradientCorrection { type bonetLok; minDeterminant 0.1; }          // | none
+//   viscosity       { type laminar; }                                        // | artificial | laminarArtificial | none
+//   densityFilter   { type shepard; }                                        // | none
+//   freeSurface     { type neighbourCount; threshold 0.65; }                 // | none
+//   freeSurfaceVelocityCorrection { type ozbulut; epsilon 0.075; epsilonUnits dxInMetres; }  // | none
+//                                   // epsilonUnits dxInMetres (paper's "0.075 dx", dx in m) | dimensionless
+//   shifting        { type xu; coefficient 0.04; shiftFreeSurface no; }     // | none
+//   wallTreatment   { type dynamic; }     // dynamic (paper: continuity + EOS) | adami (Adami, Hu & Adams 2012)
+//   soundSpeed      { reference waveCelerity; coefficient 40; }              // reference: waveCelerity | flowSpeed
+//                                   // flowSpeed needs `speed <m/s>;` (largest expected flow speed, classic coefficient 10)
+//   timeStep        { CFL 0.4; velocity waveCelerity; }                      // velocity: waveCelerity (paper) | maxSpeed
+//   checks          { densityRange (0.8 1.2); }     // a density outside rho0*(min max) stops the run
+//
+// Presets: `paper` is every choice of the paper (numberDensity mass, bonetLok, laminar,
+// shepard, neighbourCount 0.65, ozbulut 0.075 dxInMetres, xu 0.04, dynamic walls,
+// 40 x celerity, CFL 0.4 with c0 + celerity). Without a preset the defaults are the
+// same except constant mass (which conserves mass). Any entry overrides its preset.
+// An absent entry takes the preset's choice; `type none` builds nothing.
+
+#include <string>
+#include <variant>
+
+#include "densityFilter.H"
+#include "dictionary.H"
+#include "gradientCorrection.H"
+#include "kernel.H"
+#include "viscosity.H"
+
+namespace swf {
+
+using KernelChoice = std::variant<QuinticKernel, WendlandC2Kernel>;
+using GradientCorrectionChoice = std::variant<NoKernelGradientCorrection, BonetLokCorrection>;
+using ViscosityChoice = std::variant<LaminarViscosity, NoViscosity, ArtificialViscosity, LaminarArtificialViscosity>;
+using DensityFilterChoice = std::variant<ShepardDensityFilter, NoDensityFilter>;
+
+enum class MassRule { constant, numberDensity };
+enum class WallTreatment { dynamic, adami };
+enum class EpsilonUnits { dxInMetres, dimensionless };
+
+struct FreeSurfaceScheme
+{
+    bool detect = true;
+    double threshold = 0.65;          // N_i < threshold * max_k N_k
+};
+
+struct FreeSurfaceCorrectionScheme
+{
+    bool enabled = true;
+    double epsilon = 0.075;
+    EpsilonUnits units = EpsilonUnits::dxInMetres;
+    // The factor that multiplies delta v (physics.md eq. 16).
+    double factor(double dx) const { return units == EpsilonUnits::dxInMetres ? epsilon * dx : epsilon; }
+};
+
+struct ShiftingScheme
+{
+    bool enabled = true;
+    double coefficient = 0.04;        // beta of physics.md eq. 17
+    bool shiftFreeSurface = false;
+};
+
+struct SoundSpeedScheme
+{
+    std::string reference = "waveCelerity";   // waveCelerity | flowSpeed
+    double coefficient = 40;
+    double speed = 0;                         // for flowSpeed
+};
+
+struct TimeStepScheme
+{
+    double CFL = 0.4;
+    std::string velocity = "waveCelerity";    // waveCelerity | maxSpeed
+};
+
+struct SphSchemes
+{
+    std::string preset = "default";
+    std::string kernelName = "quintic";
+    double smoothingLengthRatio = 1.33;
+    MassRule massRule = MassRule::constant;
+    GradientCorrectionChoice gradientCorrection = BonetLokCorrection{};
+    std::string viscosityName = "laminar";
+    double artificialAlpha = 0.01;
+    DensityFilterChoice densityFilter = ShepardDensityFilter{};
+    FreeSurfaceScheme freeSurface;
+    FreeSurfaceCorrectionScheme freeSurfaceCorrection;
+    ShiftingScheme shifting;
+    WallTreatment wallTreatment = WallTreatment::dynamic;
+    SoundSpeedScheme soundSpeed;
+    TimeStepScheme timeStep;
+    double densityMin = 0.8, densityMax = 1.2;
+
+    // Reads system/sphSchemes; refuses unknown names and combinations that cannot work.
+    static SphSchemes read(const Dictionary& dict);
+
+    // One line per choice, for the log.
+    std::string summary() const;
+};
+
+// The kernel and viscosity objects for a given h and nu (built once at start).
+KernelChoice makeKernel(const SphSchemes& s, double h);
+ViscosityChoice makeViscosity(const SphSchemes& s, double h, double nu);
+
+} // namespace swf

@@ -1,0 +1,332 @@
+#include "sphSolver.H"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "freeSurface.H"
+#include "pairPasses.H"
+#include "shifting.H"
+#include "wallTreatment.H"
+
+namespace swf {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+constexpr std::uint8_t fluidType = std::uint8_t(ParticleType::fluid);
+} // namespace
+
+double soundSpeed(const SphSchemes& s, const PhysicalProperties& props)
+{
+    if (s.soundSpeed.reference == "waveCelerity")
+    {
+        if (!(props.waveCelerity > 0))
+            fatal("soundSpeed: reference waveCelerity needs a wavemaker in constant/waveProperties; for a case "
+                  "without waves use soundSpeed { reference flowSpeed; speed <largest expected speed>; "
+                  "coefficient 10; } in system/sphSchemes");
+        return s.soundSpeed.coefficient * props.waveCelerity;
+    }
+    return s.soundSpeed.coefficient * s.soundSpeed.speed;
+}
+
+const char* SphSolver::phaseName(int p)
+{
+    static const char* names[] = {"neighbour search", "kernel sums", "forces", "corrections", "integration"};
+    return names[p];
+}
+
+SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const PhysicalProperties& props,
+                     std::vector<std::unique_ptr<BodyMotion>> bodies)
+    : P_(particles), schemes_(schemes), props_(props), bodies_(std::move(bodies))
+{
+    dx_ = P_.dx;
+    if (!(dx_ > 0)) fatal("the particles carry no spacing dx: regenerate them with blockParticles");
+    h_ = schemes_.smoothingLengthRatio * dx_;
+    eos_ = TaitEquationOfState(props_.rho0, swf::soundSpeed(schemes_, props_));
+    kernel_ = makeKernel(schemes_, h_);
+    viscosity_ = makeViscosity(schemes_, h_, props_.nu);
+    // Neighbours are searched once per step on r^n; the skin covers the motion within
+    // the step (|v| dt < 0.04 h at Mach 0.1 and CFL 0.4).
+    skin_ = 0.15 * h_;
+    f_.resize(P_.size());
+
+    // The domain: the boundary particles' box, with room above for splashes.
+    double xmin = 1e300, xmax = -1e300, zmin = 1e300, zmax = -1e300;
+    bool anyBoundary = false;
+    for (std::size_t i = 0; i < P_.size(); ++i)
+        if (P_.type[i] != fluidType)
+        {
+            anyBoundary = true;
+            xmin = std::min(xmin, P_.x[i]); xmax = std::max(xmax, P_.x[i]);
+            zmin = std::min(zmin, P_.z[i]); zmax = std::max(zmax, P_.z[i]);
+        }
+    if (!anyBoundary) fatal("the case has no wall or body particles: the fluid would fall forever");
+    const double margin = 10 * h_;
+    domainXmin_ = xmin - margin;
+    domainXmax_ = xmax + margin;
+    domainZmin_ = zmin - margin;
+    domainZmax_ = zmax + std::max(margin, zmax - zmin);
+}
+
+double SphSolver::support() const
+{
+    return std::visit([](const auto& k) { return k.support(); }, kernel_);
+}
+
+void SphSolver::addTime(Phase p, Clock::time_point since)
+{
+    phaseSeconds_[p] += std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+void SphSolver::setHydrostaticState()
+{
+    double zs = props_.stillWaterLevel;
+    if (!(zs > 0))
+    {
+        zs = -1e300;
+        for (std::size_t i = 0; i < P_.size(); ++i)
+            if (P_.type[i] == fluidType) zs = std::max(zs, P_.z[i]);
+        zs += 0.5 * dx_;
+    }
+    const double g = std::hypot(props_.gx, props_.gz);
+    for (std::size_t i = 0; i < P_.size(); ++i)
+    {
+        P_.rho[i] = eos_.hydrostaticDensity(zs - P_.z[i], g);
+        P_.p[i] = eos_.pressure(P_.rho[i]);
+        P_.mass[i] = P_.rho[i] * dx_ * dx_;
+    }
+}
+
+void SphSolver::searchNeighbours()
+{
+    const auto t0 = Clock::now();
+    cells_.sortByCell(P_, support() + skin_);
+    neighbours_.build(cells_, P_, support() + skin_);
+    addTime(neighbourSearch, t0);
+}
+
+void SphSolver::updatePressure()
+{
+    const bool dynamicWalls = schemes_.wallTreatment == WallTreatment::dynamic;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < P_.size(); ++i)
+        if (dynamicWalls || P_.type[i] == fluidType) P_.p[i] = eos_.pressure(P_.rho[i]);
+}
+
+void SphSolver::updateMass()
+{
+    // Paper (physics.md eq. 14 text): m_i = rho_i / sum_j W_ij, every evaluation.
+    if (schemes_.massRule != MassRule::numberDensity) return;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < P_.size(); ++i) P_.mass[i] = P_.rho[i] * f_.V[i];
+}
+
+void SphSolver::evaluateRates(bool filterDensity)
+{
+    auto t0 = Clock::now();
+    const DensityFilterChoice filter = filterDensity ? schemes_.densityFilter : DensityFilterChoice{NoDensityFilter{}};
+    nMax_ = std::visit(
+        [&](const auto& kernel, auto flt) {
+            return pairPasses::kernelSums<std::decay_t<decltype(kernel)>, decltype(flt)>(kernel, neighbours_, P_, f_);
+        },
+        kernel_, filter);
+    const bool dynamicWalls = schemes_.wallTreatment == WallTreatment::dynamic;
+    if (filterDensity && std::holds_alternative<ShepardDensityFilter>(schemes_.densityFilter))
+    {
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < P_.size(); ++i)
+            if (dynamicWalls || P_.type[i] == fluidType) P_.rho[i] = f_.rhoFiltered[i];
+    }
+    freeSurfaceCount_ = schemes_.freeSurface.detect ? detectFreeSurface(P_, f_, nMax_, schemes_.freeSurface.threshold) : 0;
+    if (!schemes_.freeSurface.detect) std::fill(f_.freeSurface.begin(), f_.freeSurface.end(), 0);
+    addTime(kernelSums, t0);
+
+    t0 = Clock::now();
+    updateMass();
+    updatePressure();
+    std::copy(P_.u.begin(), P_.u.end(), f_.uVisc.begin());
+    std::copy(P_.w.begin(), P_.w.end(), f_.wVisc.begin());
+    if (!dynamicWalls)
+    {
+        const auto bodyAcceleration = [&](std::size_t i, double& ax, double& az) {
+            ax = az = 0;
+            for (const auto& b : bodies_)
+                if (P_.bodyId[i] == b->bodyId())
+                {
+                    // Body accelerations are evaluated at the body's current pose time; the
+                    // motion is prescribed, so its kinematics are exact at any t.
+                    const auto k = b->kinematics(P_.x0[i], P_.z0[i], bodyTime_);
+                    ax = k.ax;
+                    az = k.az;
+                }
+        };
+        std::visit([&](const auto& kernel) {
+            extrapolateWallPressure(kernel, neighbours_, P_, f_, eos_, props_.gx, props_.gz, bodyAcceleration);
+        }, kernel_);
+    }
+    if (std::visit([](const auto& v) { return std::decay_t<decltype(v)>::needsSoundSpeed; }, viscosity_))
+    {
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < P_.size(); ++i) f_.c[i] = eos_.soundSpeed(P_.rho[i]);
+    }
+    addTime(corrections, t0);
+
+    t0 = Clock::now();
+    std::visit(
+        [&](const auto& kernel, const auto& correction, const auto& viscosity) {
+            pairPasses::forces(kernel, correction, viscosity, neighbours_, P_, f_, props_.gx, props_.gz, dynamicWalls);
+        },
+        kernel_, schemes_.gradientCorrection, viscosity_);
+    addTime(forces, t0);
+}
+
+void SphSolver::moveBodies(double t)
+{
+    bodyTime_ = t;
+    for (const auto& b : bodies_) b->move(P_, t);
+}
+
+void SphSolver::predict(double t, double dt)
+{
+    const auto t0 = Clock::now();
+    const bool dynamicWalls = schemes_.wallTreatment == WallTreatment::dynamic;
+    const double half = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < P_.size(); ++i)
+    {
+        f_.uOld[i] = P_.u[i];
+        f_.wOld[i] = P_.w[i];
+        f_.rhoOld[i] = P_.rho[i];
+        if (P_.type[i] == fluidType)
+        {
+            P_.u[i] += half * f_.ax[i];
+            P_.w[i] += half * f_.az[i];
+            P_.x[i] += half * P_.u[i];
+            P_.z[i] += half * P_.w[i];
+        }
+        if (dynamicWalls || P_.type[i] == fluidType) P_.rho[i] += half * f_.drhodt[i];
+    }
+    moveBodies(t + half);
+    addTime(integration, t0);
+}
+
+void SphSolver::correct(double dt)
+{
+    const auto t0 = Clock::now();
+    const bool dynamicWalls = schemes_.wallTreatment == WallTreatment::dynamic;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < P_.size(); ++i)
+    {
+        if (P_.type[i] == fluidType)
+        {
+            P_.u[i] = f_.uOld[i] + dt * f_.ax[i];
+            P_.w[i] = f_.wOld[i] + dt * f_.az[i];
+        }
+        if (dynamicWalls || P_.type[i] == fluidType) P_.rho[i] = f_.rhoOld[i] + dt * f_.drhodt[i];
+    }
+    addTime(integration, t0);
+}
+
+void SphSolver::correctFreeSurfaceVelocity()
+{
+    if (!schemes_.freeSurfaceCorrection.enabled) return;
+    const auto t0 = Clock::now();
+    const double epsilon = schemes_.freeSurfaceCorrection.factor(dx_);
+    std::visit([&](const auto& kernel) { swf::correctFreeSurfaceVelocity(kernel, neighbours_, P_, f_, epsilon); },
+               kernel_);
+    addTime(corrections, t0);
+}
+
+void SphSolver::updatePositions(double t, double dt)
+{
+    const auto t0 = Clock::now();
+    const double half = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < P_.size(); ++i)
+        if (P_.type[i] == fluidType)
+        {
+            P_.x[i] += half * P_.u[i];
+            P_.z[i] += half * P_.w[i];
+        }
+    moveBodies(t + dt);
+    addTime(integration, t0);
+}
+
+void SphSolver::shift(double dt)
+{
+    if (!schemes_.shifting.enabled) return;
+    const auto t0 = Clock::now();
+    shiftParticles(neighbours_, P_, f_, support(), schemes_.shifting.coefficient, maxSpeed(), dt,
+                   schemes_.shifting.shiftFreeSurface);
+    addTime(corrections, t0);
+}
+
+double SphSolver::maxSpeed() const
+{
+    double v2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : v2)
+    for (std::size_t i = 0; i < P_.size(); ++i)
+        if (P_.type[i] == fluidType) v2 = std::max(v2, P_.u[i] * P_.u[i] + P_.w[i] * P_.w[i]);
+    return std::sqrt(v2);
+}
+
+double SphSolver::maxDensityDeviation() const
+{
+    double d = 0;
+#pragma omp parallel for schedule(static) reduction(max : d)
+    for (std::size_t i = 0; i < P_.size(); ++i)
+        if (P_.type[i] == fluidType) d = std::max(d, std::abs(P_.rho[i] / props_.rho0 - 1.0));
+    return d;
+}
+
+double SphSolver::totalFluidMass() const
+{
+    double m = 0;
+    for (std::size_t i = 0; i < P_.size(); ++i)
+        if (P_.type[i] == fluidType) m += P_.mass[i];
+    return m;
+}
+
+double SphSolver::stableDeltaT() const
+{
+    const double vRef = (schemes_.timeStep.velocity == "waveCelerity" && props_.waveCelerity > 0)
+                            ? props_.waveCelerity
+                            : maxSpeed();
+    double dt = schemes_.timeStep.CFL * h_ / (eos_.c0 + vRef);
+    double a2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : a2)
+    for (std::size_t i = 0; i < P_.size(); ++i)
+        if (P_.type[i] == fluidType) a2 = std::max(a2, f_.ax[i] * f_.ax[i] + f_.az[i] * f_.az[i]);
+    if (a2 > 0) dt = std::min(dt, 0.25 * std::sqrt(h_ / std::sqrt(a2)));
+    return dt;
+}
+
+BlowUp SphSolver::check() const
+{
+    BlowUp b;
+    const double lo = schemes_.densityMin * props_.rho0, hi = schemes_.densityMax * props_.rho0;
+    for (std::size_t i = 0; i < P_.size(); ++i)
+    {
+        if (P_.type[i] != fluidType) continue;
+        const double vals[] = {P_.x[i], P_.z[i], P_.u[i], P_.w[i], P_.rho[i]};
+        std::string reason;
+        if (!std::all_of(std::begin(vals), std::end(vals), [](double v) { return std::isfinite(v); }))
+            reason = "a position, velocity or density is not a number";
+        else if (P_.x[i] < domainXmin_ || P_.x[i] > domainXmax_ || P_.z[i] < domainZmin_ || P_.z[i] > domainZmax_)
+            reason = "the particle left the domain";
+        else if (P_.rho[i] < lo || P_.rho[i] > hi)
+            reason = "density " + std::to_string(P_.rho[i]) + " kg/m^3 is outside the band (" + std::to_string(lo) +
+                     ", " + std::to_string(hi) + ") of system/sphSchemes checks.densityRange";
+        if (!reason.empty() && (!b.happened || P_.id[i] < b.particleId))
+        {
+            b.happened = true;
+            b.reason = reason;
+            b.particleId = P_.id[i];
+            b.x = P_.x[i];
+            b.z = P_.z[i];
+        }
+    }
+    return b;
+}
+
+} // namespace swf

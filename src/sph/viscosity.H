@@ -1,0 +1,67 @@
+#pragma once
+// Viscous term Pi_ij of the momentum equation (physics.md eq. 12), chosen in system/sphSchemes:
+//
+//   viscosity { type laminar; }                        // default
+//   viscosity { type laminarArtificial; alpha 0.01; }  // laminar plus Monaghan-Kos artificial
+//   viscosity { type artificial; alpha 0.01; }         // artificial only
+//   viscosity { type none; }
+//
+// laminar (Monaghan 2005 / Cleary, 2-D, harmonic mean of mu_i = rho_i nu):
+//   Pi_ij = - 16 mu_i mu_j / (rho_i rho_j (mu_i + mu_j)) (v_ij . r_ij) / (r_ij^2 + 0.01 h^2)
+//   With mu = rho nu the prefactor reduces to 16 nu / (rho_i + rho_j).
+// artificial (Monaghan & Kos 1999), only for approaching pairs (v_ij . r_ij < 0):
+//   Pi_ij = - alpha cbar_ij mu_ij / rhobar_ij,  mu_ij = h (v_ij . r_ij)/(r_ij^2 + 0.01 h^2)
+// nu comes from constant/transportProperties.
+
+#include <cmath>
+
+namespace swf {
+
+struct PairState
+{
+    double vr;        // v_ij . r_ij
+    double r2;        // r_ij^2
+    double rhoI, rhoJ;
+    double cI, cJ;    // local sound speeds
+};
+
+struct NoViscosity
+{
+    static constexpr const char* typeName = "none";
+    static constexpr bool needsSoundSpeed = false;
+    double Pi(const PairState&) const { return 0.0; }
+};
+
+struct LaminarViscosity
+{
+    static constexpr const char* typeName = "laminar";
+    static constexpr bool needsSoundSpeed = false;
+    double nu = 1e-6, eta2 = 0;    // eta2 = 0.01 h^2
+
+    // 16 mu_i mu_j / (rho_i rho_j (mu_i + mu_j)) with mu = rho nu equals 16 nu / (rho_i + rho_j).
+    double Pi(const PairState& s) const { return -16.0 * nu / (s.rhoI + s.rhoJ) * s.vr / (s.r2 + eta2); }
+};
+
+struct ArtificialViscosity
+{
+    static constexpr const char* typeName = "artificial";
+    static constexpr bool needsSoundSpeed = true;
+    double alpha = 0.01, h = 0, eta2 = 0;
+
+    double Pi(const PairState& s) const
+    {
+        const double mu = h * std::min(s.vr, 0.0) / (s.r2 + eta2);
+        return -alpha * 0.5 * (s.cI + s.cJ) * mu / (0.5 * (s.rhoI + s.rhoJ));
+    }
+};
+
+struct LaminarArtificialViscosity
+{
+    static constexpr const char* typeName = "laminarArtificial";
+    static constexpr bool needsSoundSpeed = true;
+    LaminarViscosity laminar;
+    ArtificialViscosity artificial;
+    double Pi(const PairState& s) const { return laminar.Pi(s) + artificial.Pi(s); }
+};
+
+} // namespace swf
