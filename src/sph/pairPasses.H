@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "cellList.H"
+#include "densityDiffusion.H"
 #include "equationOfState.H"
 #include "particleSet.H"
 #include "sphFields.H"
@@ -50,15 +51,55 @@ std::uint32_t kernelSums(const Kernel& kernel, const NeighbourList& nl, const Pa
     return nMax;
 }
 
+// Kernel gradient correction matrices L_i (physics.md eq. 14) for every particle,
+// guarded: the identity where the support is not full or the matrix is ill-conditioned,
+// and for boundary particles.
+template<class Kernel>
+void correctionMatrices(const Kernel& kernel, const BonetLokCorrection& correction, const NeighbourList& nl,
+                        const ParticleSet& P, SphFields& f)
+{
+    const std::size_t n = P.size();
+    const double* x = P.x.data();
+    const double* z = P.z.data();
+    const double* V = f.V.data();
+    const double rTiny = 1e-12 * kernel.h;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        double Lxx = 1, Lxz = 0, Lzz = 1;
+        if (P.type[i] == std::uint8_t(ParticleType::fluid) && double(f.N[i]) >= correction.minNeighbours)
+        {
+            double Mxx = 0, Mxz = 0, Mzz = 0;
+            for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp)
+            {
+                const std::uint32_t j = *jp;
+                const double ex = x[i] - x[j], ez = z[i] - z[j];
+                const double s = -V[j] * kernel.gradFactor(std::sqrt(ex * ex + ez * ez) + rTiny);
+                Mxx += s * ex * ex;
+                Mxz += s * ex * ez;
+                Mzz += s * ez * ez;
+            }
+            const double det = Mxx * Mzz - Mxz * Mxz;
+            if (det > correction.minDeterminant)
+            {
+                Lxx = Mzz / det;
+                Lxz = -Mxz / det;
+                Lzz = Mxx / det;
+            }
+        }
+        f.Lxx[i] = Lxx; f.Lxz[i] = Lxz; f.Lzz[i] = Lzz;
+    }
+}
+
 // Continuity and momentum (physics.md eqs. 10-13):
 //   drho_i/dt = sum_j m_j v_ij . grad~_i W_ij
 //   dv_i/dt   = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad~_i W_ij + g
 // with grad~ = L_i grad when the correction is on. Fluid particles get both; boundary
 // particles of the dynamic wall treatment get the continuity equation only.
-template<class Kernel, class Correction, class Viscosity>
+template<class Kernel, class Correction, class Viscosity, class Diffusion>
 void forces(const Kernel& kernel, const Correction& correction, const Viscosity& viscosity,
-            const NeighbourList& nl, const ParticleSet& P, SphFields& f, double gx, double gz,
-            bool boundaryContinuity)
+            const Diffusion& diffusion, const NeighbourList& nl, const ParticleSet& P, SphFields& f,
+            double gx, double gz, bool boundaryContinuity)
 {
     const std::size_t n = P.size();
     const double* x = P.x.data();
@@ -80,33 +121,8 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
         const bool fluid = P.type[i] == std::uint8_t(ParticleType::fluid);
         if (!fluid && !boundaryContinuity) continue;
 
-        // L_i (eq. 14), guarded: identity on the free surface or when ill-conditioned.
         double Lxx = 1, Lxz = 0, Lzz = 1;
-        if constexpr (Correction::enabled)
-        {
-            if (fluid && !f.freeSurface[i])
-            {
-                double Mxx = 0, Mxz = 0, Mzz = 0;
-                for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp)
-                {
-                    const std::uint32_t j = *jp;
-                    const double ex = x[i] - x[j], ez = z[i] - z[j];
-                    const double F = kernel.gradFactor(std::sqrt(ex * ex + ez * ez) + rTiny);
-                    const double s = -V[j] * F;
-                    Mxx += s * ex * ex;
-                    Mxz += s * ex * ez;
-                    Mzz += s * ez * ez;
-                }
-                const double det = Mxx * Mzz - Mxz * Mxz;
-                if (det > correction.minDeterminant)
-                {
-                    Lxx = Mzz / det;
-                    Lxz = -Mxz / det;
-                    Lzz = Mxx / det;
-                }
-            }
-            f.Lxx[i] = Lxx; f.Lxz[i] = Lxz; f.Lzz[i] = Lzz;
-        }
+        if constexpr (Correction::enabled) { Lxx = f.Lxx[i]; Lxz = f.Lxz[i]; Lzz = f.Lzz[i]; }
 
         const double pOverRho2I = p[i] / (rho[i] * rho[i]);
         double dRho = 0, accX = 0, accZ = 0;
@@ -117,9 +133,23 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
             const double r2 = ex * ex + ez * ez;
             const double F = kernel.gradFactor(std::sqrt(r2) + rTiny);
             double gX = F * ex, gZ = F * ez;
-            if constexpr (Correction::enabled) applyCorrection(Lxx, Lxz, Lzz, gX, gZ);
+            if constexpr (Correction::enabled)
+            {
+                if (correction.symmetric)
+                {
+                    // Momentum with the pair-averaged L (antisymmetric in i, j: conserves momentum).
+                    applyCorrection(0.5 * (Lxx + f.Lxx[j]), 0.5 * (Lxz + f.Lxz[j]), 0.5 * (Lzz + f.Lzz[j]), gX, gZ);
+                }
+                else
+                    applyCorrection(Lxx, Lxz, Lzz, gX, gZ);
+            }
 
             dRho += m[j] * ((u[i] - u[j]) * gX + (w[i] - w[j]) * gZ);
+            if constexpr (Diffusion::enabled)
+            {
+                if (fluid && P.type[j] == std::uint8_t(ParticleType::fluid))
+                    dRho += diffusion.coefficient * V[j] * (rho[i] - rho[j] - diffusion.hydrostatic(z[j] - z[i])) * F;
+            }
             if (fluid)
             {
                 PairState s{(uv[i] - uv[j]) * ex + (wv[i] - wv[j]) * ez, r2, rho[i], rho[j], 0, 0};

@@ -14,7 +14,7 @@
 namespace swf {
 
 inline void shiftParticles(const NeighbourList& nl, ParticleSet& P, SphFields& f, double support, double beta,
-                           double vMax, double dt, bool shiftFreeSurface)
+                           double vMax, double dt, bool shiftFreeSurface, double minNeighbours)
 {
     const std::size_t n = P.size();
     const double* x = P.x.data();
@@ -25,7 +25,8 @@ inline void shiftParticles(const NeighbourList& nl, ParticleSet& P, SphFields& f
     for (std::size_t i = 0; i < n; ++i)
     {
         double sx = 0, sz = 0;
-        const bool shift = P.type[i] == std::uint8_t(ParticleType::fluid) && (shiftFreeSurface || !f.freeSurface[i]);
+        const bool shift = P.type[i] == std::uint8_t(ParticleType::fluid) &&
+                           (shiftFreeSurface || (!f.freeSurface[i] && double(f.N[i]) >= minNeighbours));
         if (shift)
         {
             double sumR = 0;

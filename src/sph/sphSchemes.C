@@ -44,6 +44,8 @@ SphSchemes SphSchemes::read(const Dictionary& d)
         {
             const Dictionary& sd = d.subDict("kernelGradientCorrection");
             c.minDeterminant = sd.getOrDefault<double>("minDeterminant", 0.1);
+            c.fullSupportFraction = sd.getOrDefault<double>("fullSupportFraction", 0.65);
+            c.symmetric = sd.getOrDefault<bool>("symmetric", false);
             sd.checkNoUnknownKeys();
         }
         s.gradientCorrection = c;
@@ -66,6 +68,17 @@ SphSchemes SphSchemes::read(const Dictionary& d)
     if (modelType(d, "densityFilter", {"shepard", "none"}, "shepard") == "none")
         s.densityFilter = NoDensityFilter{};
     if (d.found("densityFilter")) d.subDict("densityFilter").checkNoUnknownKeys();
+
+    // Density diffusion (not in the paper).
+    if (modelType(d, "densityDiffusion", {"none", "fourtakas"}, "none") == "fourtakas")
+    {
+        FourtakasDensityDiffusion dd;
+        const Dictionary& sd = d.subDict("densityDiffusion");
+        dd.delta = sd.getOrDefault<double>("delta", 0.1);
+        if (!(dd.delta > 0 && dd.delta <= 1)) sd.error("delta", "must be in (0, 1]; 0.1 is usual");
+        s.densityDiffusion = dd;
+    }
+    if (d.found("densityDiffusion")) d.subDict("densityDiffusion").checkNoUnknownKeys();
 
     // Free surface detection.
     s.freeSurface.detect = modelType(d, "freeSurface", {"neighbourCount", "none"}, "neighbourCount") != "none";
@@ -113,6 +126,7 @@ SphSchemes SphSchemes::read(const Dictionary& d)
         {
             s.shifting.coefficient = sd.getOrDefault<double>("coefficient", 0.04);
             s.shifting.shiftFreeSurface = sd.getOrDefault<bool>("shiftFreeSurface", false);
+            s.shifting.fullSupportFraction = sd.getOrDefault<double>("fullSupportFraction", 0.65);
             if (!(s.shifting.coefficient > 0 && s.shifting.coefficient <= 0.5))
                 sd.error("coefficient", "must be between 0 and 0.5 (typical 0.01-0.1)");
         }
@@ -181,6 +195,8 @@ std::string SphSchemes::summary() const
     if (viscosityName == "artificial" || viscosityName == "laminarArtificial") os << ", alpha " << artificialAlpha;
     os << "\n    densityFilter                 "
        << std::visit([](auto c) { return std::string(c.typeName); }, densityFilter) << "\n"
+       << "    densityDiffusion              "
+       << std::visit([](auto c) { return std::string(c.typeName); }, densityDiffusion) << "\n"
        << "    freeSurface                   "
        << (freeSurface.detect ? "neighbourCount, threshold " + std::to_string(freeSurface.threshold) : "none") << "\n"
        << "    freeSurfaceVelocityCorrection ";

@@ -8,6 +8,7 @@
 //   kernelGradientCorrection { type bonetLok; minDeterminant 0.1; }          // | none
 //   viscosity       { type laminar; }                                        // | artificial | laminarArtificial | none
 //   densityFilter   { type shepard; }                                        // | none
+//   densityDiffusion { type none; }          // | fourtakas (delta 0.1), see densityDiffusion.H
 //   freeSurface     { type neighbourCount; threshold 0.65; }                 // | none
 //   freeSurfaceVelocityCorrection { type ozbulut; epsilon 0.075; epsilonUnits dxInMetres; }  // | none
 //                                   // epsilonUnits dxInMetres (paper's "0.075 dx", dx in m) | dimensionless
@@ -27,6 +28,7 @@
 #include <string>
 #include <variant>
 
+#include "densityDiffusion.H"
 #include "densityFilter.H"
 #include "dictionary.H"
 #include "gradientCorrection.H"
@@ -39,6 +41,7 @@ using KernelChoice = std::variant<QuinticKernel, WendlandC2Kernel>;
 using GradientCorrectionChoice = std::variant<NoKernelGradientCorrection, BonetLokCorrection>;
 using ViscosityChoice = std::variant<LaminarViscosity, NoViscosity, ArtificialViscosity, LaminarArtificialViscosity>;
 using DensityFilterChoice = std::variant<ShepardDensityFilter, NoDensityFilter>;
+using DensityDiffusionChoice = std::variant<NoDensityDiffusion, FourtakasDensityDiffusion>;
 
 enum class MassRule { constant, numberDensity };
 enum class WallTreatment { dynamic, adami };
@@ -64,6 +67,7 @@ struct ShiftingScheme
     bool enabled = true;
     double coefficient = 0.04;        // beta of physics.md eq. 17
     bool shiftFreeSurface = false;
+    double fullSupportFraction = 0.65;   // spare particles with N_i < this * max_k N_k
 };
 
 struct SoundSpeedScheme
@@ -89,6 +93,7 @@ struct SphSchemes
     std::string viscosityName = "laminar";
     double artificialAlpha = 0.01;
     DensityFilterChoice densityFilter = ShepardDensityFilter{};
+    DensityDiffusionChoice densityDiffusion = NoDensityDiffusion{};
     FreeSurfaceScheme freeSurface;
     FreeSurfaceCorrectionScheme freeSurfaceCorrection;
     ShiftingScheme shifting;

@@ -48,6 +48,13 @@ SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const Ph
     // Neighbours are searched once per step on r^n; the skin covers the motion within
     // the step (|v| dt < 0.04 h at Mach 0.1 and CFL 0.4).
     skin_ = 0.15 * h_;
+    if (auto* dd = std::get_if<FourtakasDensityDiffusion>(&schemes_.densityDiffusion))
+    {
+        dd->coefficient = 2.0 * dd->delta * h_ * eos_.c0;
+        dd->rho0 = props_.rho0;
+        dd->gOverB = props_.rho0 * std::hypot(props_.gx, props_.gz) / eos_.B;
+        dd->invGamma = 1.0 / eos_.gamma;
+    }
     f_.resize(P_.size());
 
     // The domain: the boundary particles' box, with room above for splashes.
@@ -172,11 +179,17 @@ void SphSolver::evaluateRates(bool filterDensity)
     addTime(corrections, t0);
 
     t0 = Clock::now();
+    if (auto* c = std::get_if<BonetLokCorrection>(&schemes_.gradientCorrection))
+    {
+        c->minNeighbours = c->fullSupportFraction * double(nMax_);
+        std::visit([&](const auto& kernel) { pairPasses::correctionMatrices(kernel, *c, neighbours_, P_, f_); }, kernel_);
+    }
     std::visit(
-        [&](const auto& kernel, const auto& correction, const auto& viscosity) {
-            pairPasses::forces(kernel, correction, viscosity, neighbours_, P_, f_, props_.gx, props_.gz, dynamicWalls);
+        [&](const auto& kernel, const auto& correction, const auto& viscosity, const auto& diffusion) {
+            pairPasses::forces(kernel, correction, viscosity, diffusion, neighbours_, P_, f_, props_.gx, props_.gz,
+                               dynamicWalls);
         },
-        kernel_, schemes_.gradientCorrection, viscosity_);
+        kernel_, schemes_.gradientCorrection, viscosity_, schemes_.densityDiffusion);
     addTime(forces, t0);
 }
 
@@ -257,7 +270,7 @@ void SphSolver::shift(double dt)
     if (!schemes_.shifting.enabled) return;
     const auto t0 = Clock::now();
     shiftParticles(neighbours_, P_, f_, support(), schemes_.shifting.coefficient, maxSpeed(), dt,
-                   schemes_.shifting.shiftFreeSurface);
+                   schemes_.shifting.shiftFreeSurface, schemes_.shifting.fullSupportFraction * double(nMax_));
     addTime(corrections, t0);
 }
 
