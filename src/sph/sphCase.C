@@ -83,8 +83,9 @@ std::unique_ptr<SphSolver> SphCase::makeSolver()
     return solver;
 }
 
-void SphCase::writeTime(const SphSolver&) const
+void SphCase::writeTime(SphSolver& solver) const
 {
+    solver.requestNeighbourRebuild();
     const double t = runTime->value();
     writeParticleTime(caseDir, runTime->timeName(), t, particles, [&](const std::filesystem::path& tmp) {
         std::filesystem::create_directories(tmp / "uniform");

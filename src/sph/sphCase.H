@@ -36,7 +36,8 @@ struct SphCase
     std::unique_ptr<SphSolver> makeSolver();
 
     // Writes the current time (particles + uniform/time) atomically and updates the .pvd.
-    void writeTime(const SphSolver& solver) const;
+    // The solver is told to search neighbours afresh, as a restart from this time will.
+    void writeTime(SphSolver& solver) const;
 
 private:
     std::unique_ptr<Dictionary> waveProperties_;

@@ -35,7 +35,7 @@ SphSchemes SphSchemes::read(const Dictionary& d)
     s.massRule = mass == "constant" ? MassRule::constant : MassRule::numberDensity;
 
     // Kernel gradient correction.
-    if (modelType(d, "kernelGradientCorrection", {"bonetLok", "none"}, "bonetLok") == "none")
+    if (modelType(d, "kernelGradientCorrection", {"bonetLok", "none"}, paper ? "bonetLok" : "none") == "none")
         s.gradientCorrection = NoKernelGradientCorrection{};
     else
     {
@@ -118,7 +118,7 @@ SphSchemes SphSchemes::read(const Dictionary& d)
                 "freeSurface { type neighbourCount; } to " + d.fileName() + ", or set this correction to type none");
 
     // Shifting.
-    s.shifting.enabled = modelType(d, "shifting", {"xu", "none"}, "xu") != "none";
+    s.shifting.enabled = modelType(d, "shifting", {"xu", "none"}, paper ? "xu" : "none") != "none";
     if (d.found("shifting"))
     {
         const Dictionary& sd = d.subDict("shifting");

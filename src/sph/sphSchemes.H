@@ -21,9 +21,12 @@
 //
 // Presets: `paper` is every choice of the paper (numberDensity mass, bonetLok, laminar,
 // shepard, neighbourCount 0.65, ozbulut 0.075 dxInMetres, xu 0.04, dynamic walls,
-// 40 x celerity, CFL 0.4 with c0 + celerity). Without a preset the defaults are the
-// same except constant mass (which conserves mass). Any entry overrides its preset.
-// An absent entry takes the preset's choice; `type none` builds nothing.
+// 40 x celerity, CFL 0.4 with c0 + celerity). `default` is what the hydrostatic and
+// wave tests showed to be stable at the least cost: the paper's choices with constant
+// mass (which conserves mass), and without the gradient correction and the shifting,
+// whose truncated supports below the free surface grow spurious velocities in still
+// water (README, "Stability"). Any entry overrides its preset; an absent entry takes
+// the preset's choice; `type none` builds nothing.
 
 #include <string>
 #include <variant>
@@ -64,7 +67,7 @@ struct FreeSurfaceCorrectionScheme
 
 struct ShiftingScheme
 {
-    bool enabled = true;
+    bool enabled = false;
     double coefficient = 0.04;        // beta of physics.md eq. 17
     bool shiftFreeSurface = false;
     double fullSupportFraction = 0.65;   // spare particles with N_i < this * max_k N_k
@@ -89,7 +92,7 @@ struct SphSchemes
     std::string kernelName = "quintic";
     double smoothingLengthRatio = 1.33;
     MassRule massRule = MassRule::constant;
-    GradientCorrectionChoice gradientCorrection = BonetLokCorrection{};
+    GradientCorrectionChoice gradientCorrection = NoKernelGradientCorrection{};
     std::string viscosityName = "laminar";
     double artificialAlpha = 0.01;
     DensityFilterChoice densityFilter = ShepardDensityFilter{};

@@ -45,8 +45,8 @@ SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const Ph
     eos_ = TaitEquationOfState(props_.rho0, swf::soundSpeed(schemes_, props_));
     kernel_ = makeKernel(schemes_, h_);
     viscosity_ = makeViscosity(schemes_, h_, props_.nu);
-    // Neighbours are searched once per step on r^n; the skin covers the motion within
-    // the step (|v| dt < 0.04 h at Mach 0.1 and CFL 0.4).
+    // The neighbour list holds pairs within support + skin and is kept until some
+    // particle has moved skin/2: about 20 steps at Mach 0.01 and CFL 0.4.
     skin_ = 0.15 * h_;
     if (auto* dd = std::get_if<FourtakasDensityDiffusion>(&schemes_.densityDiffusion))
     {
@@ -107,8 +107,27 @@ void SphSolver::setHydrostaticState()
 void SphSolver::searchNeighbours()
 {
     const auto t0 = Clock::now();
-    cells_.sortByCell(P_, support() + skin_);
-    neighbours_.build(cells_, P_, support() + skin_);
+    if (!rebuild_)
+    {
+        // A pair can close in by twice the largest displacement since the search.
+        double d2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : d2)
+        for (std::size_t i = 0; i < P_.size(); ++i)
+        {
+            const double ex = P_.x[i] - xBuild_[i], ez = P_.z[i] - zBuild_[i];
+            d2 = std::max(d2, ex * ex + ez * ez);
+        }
+        rebuild_ = 2.0 * std::sqrt(d2) >= skin_;
+    }
+    if (rebuild_)
+    {
+        cells_.sortByCell(P_, support() + skin_);
+        neighbours_.build(cells_, P_, support() + skin_);
+        xBuild_ = P_.x;
+        zBuild_ = P_.z;
+        rebuild_ = false;
+        ++builds_;
+    }
     addTime(neighbourSearch, t0);
 }
 

@@ -51,6 +51,11 @@ public:
 
     // -- The sub-steps of one step (physics.md sec. 5) --------------------------------
     void searchNeighbours();                    // 1. cell sort and neighbour list on r^n
+                                                //    (kept while every particle moved < skin/2)
+    // The next searchNeighbours() rebuilds: after a write, so that a restart from that
+    // time and the run that goes on sort and search alike (bit-identical restarts).
+    void requestNeighbourRebuild() { rebuild_ = true; }
+    long neighbourBuilds() const { return builds_; }
     void evaluateRates(bool filterDensity);     // 2-3 / 5. V, L, free surface, p, drho/dt, dv/dt
     void predict(double t, double dt);          // 4. v, r, rho to n+1/2; bodies to t + dt/2
     void correct(double dt);                    // 6. v, rho to n+1
@@ -103,6 +108,9 @@ private:
     double domainXmin_ = 0, domainXmax_ = 0, domainZmin_ = 0, domainZmax_ = 0;
     std::array<double, nPhases> phaseSeconds_{};
     double bodyTime_ = 0;               // time of the bodies' current pose
+    bool rebuild_ = true;
+    long builds_ = 0;
+    std::vector<double> xBuild_, zBuild_;   // positions at the last neighbour search
 
     void moveBodies(double t);
     void updatePressure();

@@ -83,6 +83,12 @@ void ProgressLog::line()
 void ProgressLog::blowUp(const BlowUp& b, double dt) const
 {
     const RunTime& rt = *tank_.runTime;
+    if (rt.timeIndex() == tank_.startIndex)
+    {
+        std::cerr << "\n--> sphWaveFoam: the start time " << rt.timeName() << " is not a valid state: particle "
+                  << b.particleId << " at (" << b.x << ", " << b.z << "): " << b.reason << ".\n    Nothing was run.\n";
+        return;
+    }
     std::cerr << "\n--> sphWaveFoam: the run blew up at step " << rt.timeIndex() << ", time " << rt.value()
               << " s (dt = " << dt << " s): particle " << b.particleId << " at (" << b.x << ", " << b.z
               << "): " << b.reason << ".\n    The last good time folder is kept; nothing after it was written.\n"
@@ -95,7 +101,8 @@ void ProgressLog::finish() const
     const std::size_t n = solver_.particles().size();
     os_ << "\nEnd: " << steps_ << " steps in " << duration(wall) << ", " << std::setprecision(4)
         << 1000 * wall / std::max(1L, steps_) << " ms per step, " << steps_ * double(n) / std::max(wall, 1e-9)
-        << " particle-steps/s (" << n << " particles)\n";
+        << " particle-steps/s (" << n << " particles), " << solver_.neighbourBuilds()
+        << " neighbour searches\n";
     double total = 0;
     for (double s : solver_.phaseSeconds()) total += s;
     os_ << "Time per phase:\n";

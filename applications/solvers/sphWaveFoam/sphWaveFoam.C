@@ -36,6 +36,11 @@ int main(int argc, char** argv)
         auto solver = tank.makeSolver();
         FunctionObjectList functions(tank.controlDict, runTime, *solver);
         ProgressLog log(std::cout, tank, *solver);
+        if (const BlowUp b = solver->check(); b.happened)
+        {
+            log.blowUp(b, 0);
+            return 2;
+        }
         std::signal(SIGINT, requestStop);
         std::signal(SIGTERM, requestStop);
 

@@ -1,0 +1,2 @@
+add_executable(probeWaves probeWaves.C)
+target_link_libraries(probeWaves PRIVATE swfFunctionObjects)

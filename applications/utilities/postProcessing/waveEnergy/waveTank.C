@@ -1,0 +1,72 @@
+#include "waveTank.H"
+
+#include <cmath>
+
+#include "dictionary.H"
+#include "dispersion.H"
+
+namespace swf {
+
+namespace {
+Dictionary readRequired(const std::filesystem::path& file, const std::string& what)
+{
+    if (!std::filesystem::exists(file)) fatal("cannot find " + file.string() + " (" + what + ")");
+    return Dictionary::read(file);
+}
+} // namespace
+
+WaveTank readWaveTank(const std::filesystem::path& caseDir)
+{
+    WaveTank w;
+    const Dictionary transport = readRequired(caseDir / "constant" / "transportProperties", "rho0");
+    w.rho = transport.get<double>("rho0");
+    if (!(w.rho > 0)) transport.error("rho0", "must be positive");
+
+    const Dictionary gd = readRequired(caseDir / "constant" / "g", "gravity");
+    const auto gv = gd.get<std::array<double, 3>>("value");
+    w.g = std::sqrt(gv[0] * gv[0] + gv[1] * gv[1] + gv[2] * gv[2]);
+    if (!(w.g > 0)) gd.error("value", "gravity must not be zero");
+
+    const Dictionary wp = readRequired(caseDir / "constant" / "waveProperties", "the wavemaker: depth, height, period");
+    if (!wp.isDict("wavemaker")) fatal((caseDir / "constant" / "waveProperties").string() + ": no wavemaker { } dictionary");
+    const Dictionary& d = wp.subDict("wavemaker");
+    w.depth = d.get<double>("waterDepth");
+    w.waveHeight = d.get<double>("waveHeight");
+    if (!(w.depth > 0)) d.error("waterDepth", "must be positive");
+    if (!(w.waveHeight > 0)) d.error("waveHeight", "must be positive");
+    const auto hinge = d.getOrDefault<std::array<double, 3>>("hinge", {0, 0, 0});
+    w.hingeHeight = hinge[2];
+    if (!(w.hingeHeight >= 0 && w.hingeHeight < w.depth))
+        d.error("hinge", "the hinge must lie between the bottom (z = 0) and the still-water level");
+
+    const bool hasPeriod = d.found("wavePeriod"), hasLength = d.found("waveLength");
+    if (hasPeriod == hasLength) d.error(hasPeriod ? "waveLength" : "wavePeriod", "give exactly one of wavePeriod and waveLength");
+    if (hasPeriod)
+    {
+        w.period = d.get<double>("wavePeriod");
+        if (!(w.period > 0)) d.error("wavePeriod", "must be positive");
+        w.wavelength = wavelengthFromPeriod(w.period, w.depth, w.g);
+    }
+    else
+    {
+        w.wavelength = d.get<double>("waveLength");
+        if (!(w.wavelength > 0)) d.error("waveLength", "must be positive");
+        w.period = periodFromWavelength(w.wavelength, w.depth, w.g);
+    }
+    w.k = 2 * M_PI / w.wavelength;
+    w.frequency = 1 / w.period;
+    w.groupCelerity = groupCelerity(w.k, w.depth, w.g);
+
+    w.convention = d.getWordOrDefault("strokeConvention", {"linearTheory", "paper"}, "linearTheory") == "paper"
+                       ? StrokeConvention::paper
+                       : StrokeConvention::linearTheory;
+    // Same defaults as flapWavemaker.C: tanh over 2 periods.
+    const Dictionary& ramp = d.subDictOrEmpty("ramp");
+    w.rampType = ramp.getWordOrDefault("type", {"tanh", "cosine", "none"}, "tanh");
+    w.rampDuration = w.rampType == "none" ? 0.0 : ramp.getOrDefault<double>("duration", 2.0) * w.period;
+    if (!(w.rampDuration >= 0)) ramp.error("duration", "must not be negative (in wave periods)");
+    w.flap = flapAmplitude(w.waveHeight, w.k, w.depth, w.hingeHeight, w.convention);
+    return w;
+}
+
+} // namespace swf

@@ -1,0 +1,10 @@
+#!/bin/bash
+# Still water stays still: the hydrostatic tank for 2 s with the default scheme.
+# Bottom pressure within 2 % of rho g (d - z), largest speed below 1 % of sqrt(g d),
+# no particle through a wall, fluid mass conserved exactly (constant mass).
+. "$(dirname "$0")/caseFunctions" "$1" "$2" hydrostaticTank
+cp -r "$SRC/tutorials/hydrostaticTank/"{system,constant} "$WORK/"
+cd "$WORK"
+blockParticles > log.blockParticles
+sphWaveFoam > log.sphWaveFoam 2>&1 || { tail log.sphWaveFoam; fail "sphWaveFoam"; }
+"$PY" "$SRC/tests/cases/checkHydrostatic.py" . 0.5 2 0.5
