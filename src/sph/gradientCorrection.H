@@ -28,7 +28,6 @@ struct BonetLokCorrection
     double minDeterminant = 0.1;
     double fullSupportFraction = 0.65;   // correct only where N_i >= this * max_k N_k
     double minNeighbours = 0;            // that count, set every evaluation
-    bool symmetric = false;              // momentum with (L_i + L_j)/2: conserves momentum
 };
 
 // Corrected gradient components from L (xx, xz, zz) and the plain gradient (gx, gz).

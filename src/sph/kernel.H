@@ -43,6 +43,17 @@ struct QuinticKernel
         // r > 0 always for neighbours; the self term never enters a gradient sum.
         return alphaD * invH * dWdq / r;
     }
+
+    // W and gradFactor together, sharing the powers (the kernel-sum pass needs both).
+    void evaluate(double r, double& Wr, double& F) const
+    {
+        const double q = r * invH;
+        const double a = std::max(3.0 - q, 0.0), b = std::max(2.0 - q, 0.0), c = std::max(1.0 - q, 0.0);
+        const double a2 = a * a, b2 = b * b, c2 = c * c;
+        const double a4 = a2 * a2, b4 = b2 * b2, c4 = c2 * c2;
+        Wr = alphaD * (a4 * a - 6.0 * b4 * b + 15.0 * c4 * c);
+        F = alphaD * invH * (-5.0 * a4 + 30.0 * b4 - 75.0 * c4) / r;
+    }
 };
 
 // Wendland (1995) C2 kernel in 2-D, support 2h, alpha_d = 7/(4 pi h^2)
@@ -73,6 +84,15 @@ struct WendlandC2Kernel
         const double a = std::max(1.0 - 0.5 * q, 0.0);
         // dW/dq = -5 q (1 - q/2)^3 ; divided by r = q h:  -5 (1-q/2)^3 / h
         return alphaD * invH * invH * (-5.0) * a * a * a;
+    }
+
+    void evaluate(double r, double& Wr, double& F) const
+    {
+        const double q = r * invH;
+        const double a = std::max(1.0 - 0.5 * q, 0.0);
+        const double a3 = a * a * a;
+        Wr = alphaD * a3 * a * (2.0 * q + 1.0);
+        F = alphaD * invH * invH * (-5.0) * a3;
     }
 };
 

@@ -27,18 +27,23 @@ std::uint32_t kernelSums(const Kernel& kernel, const NeighbourList& nl, const Pa
     const double* x = P.x.data();
     const double* z = P.z.data();
     const double* rho = P.rho.data();
+    const double rTiny = 1e-12 * kernel.h;
+    f.pairGradFactor.resize(nl.size() * std::size_t(nl.stride()));
+    double* pairF = f.pairGradFactor.data();
     std::uint32_t nMax = 0;
 #pragma omp parallel for schedule(static) reduction(max : nMax)
     for (std::size_t i = 0; i < n; ++i)
     {
         double sumW = W0, sumRhoW = W0 * rho[i];
         std::uint32_t count = 1;
-        for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp)
+        double* Fi = pairF + i * std::size_t(nl.stride());
+        for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp, ++Fi)
         {
             const std::uint32_t j = *jp;
             const double ex = x[i] - x[j], ez = z[i] - z[j];
             const double r2 = ex * ex + ez * ez;
-            const double w = kernel.W(std::sqrt(r2));
+            double w;
+            kernel.evaluate(std::sqrt(r2) + rTiny, w, *Fi);
             sumW += w;
             count += (r2 < support2);
             if constexpr (Filter::enabled) sumRhoW += w * rho[j];
@@ -62,7 +67,6 @@ void correctionMatrices(const Kernel& kernel, const BonetLokCorrection& correcti
     const double* x = P.x.data();
     const double* z = P.z.data();
     const double* V = f.V.data();
-    const double rTiny = 1e-12 * kernel.h;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -70,11 +74,12 @@ void correctionMatrices(const Kernel& kernel, const BonetLokCorrection& correcti
         if (P.type[i] == std::uint8_t(ParticleType::fluid) && double(f.N[i]) >= correction.minNeighbours)
         {
             double Mxx = 0, Mxz = 0, Mzz = 0;
-            for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp)
+            const double* Fi = f.pairGradFactor.data() + i * std::size_t(nl.stride());
+            for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp, ++Fi)
             {
                 const std::uint32_t j = *jp;
                 const double ex = x[i] - x[j], ez = z[i] - z[j];
-                const double s = -V[j] * kernel.gradFactor(std::sqrt(ex * ex + ez * ez) + rTiny);
+                const double s = -V[j] * *Fi;
                 Mxx += s * ex * ex;
                 Mxz += s * ex * ez;
                 Mzz += s * ez * ez;
@@ -107,61 +112,55 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
     const double* u = P.u.data();
     const double* w = P.w.data();
     const double* rho = P.rho.data();
-    const double* p = P.p.data();
     const double* m = P.mass.data();
     const double* V = f.V.data();
     const double* uv = f.uVisc.data();
     const double* wv = f.wVisc.data();
     const double* c = f.c.data();
-    const double rTiny = 1e-12 * kernel.h;
-
+    const std::uint8_t* type = P.type.data();
+    double* pOverRho2 = f.pOverRho2.data();
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const bool fluid = P.type[i] == std::uint8_t(ParticleType::fluid);
-        if (!fluid && !boundaryContinuity) continue;
+    for (std::size_t i = 0; i < n; ++i) pOverRho2[i] = P.p[i] / (rho[i] * rho[i]);
 
+    // One neighbour loop, instantiated for fluid particles (continuity and momentum)
+    // and for boundary particles (continuity only), so the pair loop has no type test.
+    const auto interact = [&]<bool Fluid>(std::size_t i) {
         double Lxx = 1, Lxz = 0, Lzz = 1;
         if constexpr (Correction::enabled) { Lxx = f.Lxx[i]; Lxz = f.Lxz[i]; Lzz = f.Lzz[i]; }
-
-        const double pOverRho2I = p[i] / (rho[i] * rho[i]);
+        const double* Fi = f.pairGradFactor.data() + i * std::size_t(nl.stride());
         double dRho = 0, accX = 0, accZ = 0;
-        for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp)
+        for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp, ++Fi)
         {
             const std::uint32_t j = *jp;
             const double ex = x[i] - x[j], ez = z[i] - z[j];
-            const double r2 = ex * ex + ez * ez;
-            const double F = kernel.gradFactor(std::sqrt(r2) + rTiny);
+            const double F = *Fi;
             double gX = F * ex, gZ = F * ez;
-            if constexpr (Correction::enabled)
-            {
-                if (correction.symmetric)
-                {
-                    // Momentum with the pair-averaged L (antisymmetric in i, j: conserves momentum).
-                    applyCorrection(0.5 * (Lxx + f.Lxx[j]), 0.5 * (Lxz + f.Lxz[j]), 0.5 * (Lzz + f.Lzz[j]), gX, gZ);
-                }
-                else
-                    applyCorrection(Lxx, Lxz, Lzz, gX, gZ);
-            }
+            if constexpr (Correction::enabled) applyCorrection(Lxx, Lxz, Lzz, gX, gZ);
 
             dRho += m[j] * ((u[i] - u[j]) * gX + (w[i] - w[j]) * gZ);
-            if constexpr (Diffusion::enabled)
+            if constexpr (Fluid)
             {
-                if (fluid && P.type[j] == std::uint8_t(ParticleType::fluid))
-                    dRho += diffusion.coefficient * V[j] * (rho[i] - rho[j] - diffusion.hydrostatic(z[j] - z[i])) * F;
-            }
-            if (fluid)
-            {
-                PairState s{(uv[i] - uv[j]) * ex + (wv[i] - wv[j]) * ez, r2, rho[i], rho[j], 0, 0};
+                if constexpr (Diffusion::enabled)
+                    if (type[j] == std::uint8_t(ParticleType::fluid))
+                        dRho += diffusion.coefficient * V[j] * (rho[i] - rho[j] - diffusion.hydrostatic(z[j] - z[i])) * F;
+                PairState s{(uv[i] - uv[j]) * ex + (wv[i] - wv[j]) * ez, ex * ex + ez * ez, rho[i], rho[j], 0, 0};
                 if constexpr (Viscosity::needsSoundSpeed) { s.cI = c[i]; s.cJ = c[j]; }
-                const double coef = m[j] * (pOverRho2I + p[j] / (rho[j] * rho[j]) + viscosity.Pi(s));
+                const double coef = m[j] * (pOverRho2[i] + pOverRho2[j] + viscosity.Pi(s));
                 accX -= coef * gX;
                 accZ -= coef * gZ;
             }
         }
         f.drhodt[i] = dRho;
-        f.ax[i] = fluid ? accX + gx : 0.0;
-        f.az[i] = fluid ? accZ + gz : 0.0;
+        f.ax[i] = Fluid ? accX + gx : 0.0;
+        f.az[i] = Fluid ? accZ + gz : 0.0;
+    };
+
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (type[i] == std::uint8_t(ParticleType::fluid)) interact.template operator()<true>(i);
+        else if (boundaryContinuity) interact.template operator()<false>(i);
+        else f.drhodt[i] = f.ax[i] = f.az[i] = 0.0;
     }
 }
 

@@ -21,11 +21,14 @@ struct SphFields
                                          // (the ghost velocity of an Adami wall; else u, w)
     std::vector<double> uOld, wOld, rhoOld;   // state at t^n, kept through the step (eq. 18)
     std::vector<double> scratchX, scratchZ;   // corrections computed before they are applied
+    std::vector<double> pOverRho2;            // p / rho^2, once per particle for the pair loop
+    std::vector<double> pairGradFactor;       // (dW/dr)/r of every pair of the neighbour list
+                                              // (same layout), from the kernel-sum pass
 
     void resize(std::size_t n)
     {
         for (auto* a : {&V, &rhoFiltered, &Lxx, &Lxz, &Lzz, &ax, &az, &drhodt, &c, &uVisc, &wVisc, &uOld, &wOld,
-                        &rhoOld, &scratchX, &scratchZ})
+                        &rhoOld, &scratchX, &scratchZ, &pOverRho2})
             a->resize(n);
         N.resize(n);
         freeSurface.resize(n);

@@ -45,7 +45,6 @@ SphSchemes SphSchemes::read(const Dictionary& d)
             const Dictionary& sd = d.subDict("kernelGradientCorrection");
             c.minDeterminant = sd.getOrDefault<double>("minDeterminant", 0.1);
             c.fullSupportFraction = sd.getOrDefault<double>("fullSupportFraction", 0.65);
-            c.symmetric = sd.getOrDefault<bool>("symmetric", false);
             sd.checkNoUnknownKeys();
         }
         s.gradientCorrection = c;

@@ -1,0 +1,41 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# The paper's reference case for timing: the flap tank at dx = lambda/100
+# (66,323 particles, the paper's 66,690 within 0.6 %), the paper preset with every
+# correction and the predictor-corrector scheme, run for a number of steps after
+# a start-up. Prints one CSV line and a summary.
+#
+#   bench/paperCase.sh [-steps N] [-warmup N] [-threads T] [-resolution R] [-schemes "extra lines"]
+#------------------------------------------------------------------------------
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"; root="$here/.."
+steps=200; warmup=20; threads="${OMP_NUM_THREADS:-$(nproc)}"; resolution=100; extra=""
+while [ $# -gt 0 ]; do
+    case "$1" in
+        -steps) steps="$2"; shift 2 ;; -warmup) warmup="$2"; shift 2 ;;
+        -threads) threads="$2"; shift 2 ;; -resolution) resolution="$2"; shift 2 ;;
+        -schemes) extra="$2"; shift 2 ;;
+        *) echo "unknown option $1" >&2; exit 1 ;;
+    esac
+done
+bin="${SWF_BUILD_DIR:-$root/build}/bin"
+work="${SWF_BENCH_DIR:-/tmp/swfBench}/paper$resolution"
+rm -rf "$work"
+"$root/tutorials/flapWaveTank/makeCase" 0.25 -resolution "$resolution" -o "$work" > /dev/null
+cd "$work"
+[ -z "$extra" ] || printf '%s\n' "$extra" >> system/sphSchemes
+# Step dt = 0.4 h / (c0 + c_d) = 0.4 * 1.33 * dx / (41 * lambda / T); no write inside.
+dt=$(awk -v r="$resolution" 'BEGIN { print 0.4 * 1.33 * 0.25 / r / (41 * 0.25 / 0.400154) }')
+sed -i "s/^endTime .*/endTime $(awk -v d="$dt" -v n="$steps" -v w="$warmup" 'BEGIN { print d * (n + w) * 0.99999 }');/; s/^writeInterval .*/writeInterval 100;/; /^functions/,\$d" system/controlDict
+"$bin/blockParticles" > log.blockParticles
+OMP_NUM_THREADS=$threads "$bin/sphWaveFoam" > log.sphWaveFoam 2>&1
+cpu=$(grep -m1 "model name" /proc/cpuinfo | sed 's/.*: //')
+awk -v threads="$threads" -v cpu="$cpu" '
+    /^Particles/ { n = $2 }
+    /^End:/ { steps = $2; ms = $(NF-12) }
+    /^End:/ { for (i = 1; i <= NF; ++i) if ($i == "ms") ms = $(i-1) }
+    /neighbour search|kernel sums|forces|corrections|integration/ && /%/ { phase[$0] = 1; line = line sprintf("%s;", $0) }
+    END {
+        printf "particles,steps,threads,msPerStep,particleStepsPerSecond,cpu\n%d,%d,%d,%.2f,%.4g,%s\n", n, steps, threads, ms, n / (ms / 1000), cpu
+    }' log.sphWaveFoam
+grep -A6 "^Time per phase" log.sphWaveFoam
