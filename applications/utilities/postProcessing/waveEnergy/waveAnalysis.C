@@ -114,7 +114,14 @@ GaugeResult analyseGauge(const ElevationTable& T, std::size_t g, double t0, doub
     {
         fatal(T.source + ": gauge " + std::to_string(g + 1) + ": spectral analysis failed: " + ex.what());
     }
-    r.waves = zeroUpCrossing(r.eta, r.dt, true, r.t0);
+    // Zero crossings on the samples as written (no interpolation onto the uniform grid,
+    // which would clip the crests by up to (pi dt/T)^2/2 of the amplitude).
+    {
+        const auto b = std::lower_bound(T.t.begin(), T.t.end(), r.t0 - 1e-12 * period) - T.t.begin();
+        const auto c = std::lower_bound(T.t.begin(), T.t.end(), r.t1 - 1e-12 * period) - T.t.begin();
+        r.waves = zeroUpCrossing(std::span<const double>(T.t.data() + b, std::size_t(c - b)),
+                                 std::span<const double>(e.data() + b, std::size_t(c - b)), true);
+    }
     if (r.waves.count == 0)
         fatal(T.source + ": gauge " + std::to_string(g + 1) + " (x = " + num(r.x) + " m): no complete wave (two zero " +
               "up-crossings) in " + num(r.t0) + " .. " + num(r.t1) + " s");
@@ -150,7 +157,9 @@ std::vector<DecayRow> decayAlongTank(const ElevationTable& T, const WaveTank& ta
         {
             row.t0 = t0;
             row.t1 = t1;
-            row.note = e.what();
+            const std::string what = e.what();
+            row.note = what.find(" is NaN at t = ") != std::string::npos ? "no value in the window: no fluid under the gauge"
+                                                                          : what;
         }
         rows.push_back(row);
     }

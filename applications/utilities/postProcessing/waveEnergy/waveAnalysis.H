@@ -47,7 +47,7 @@ struct GaugeResult
     std::vector<double> t, eta;  // the analysed samples (uniform)
     SpectralPeak dominant;       // dominantFrequency
     HarmonicAmplitudes harmonics;   // harmonics 1..3, joint fit at the refined f1
-    ZeroCrossingStatistics waves;   // zero up-crossing waves
+    ZeroCrossingStatistics waves;   // zero up-crossing waves, of the table's own samples in [t0, t1)
     double measuredHeight() const { return waves.meanHeight; }
     double measuredAmplitude() const { return 0.5 * waves.meanHeight; }
 };
