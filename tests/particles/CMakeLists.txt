@@ -10,3 +10,5 @@ set_tests_properties(particleIO_writeCase PROPERTIES
 add_test(NAME particleIO_vtkReader
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readWithVtk.py ${PROJECT_BINARY_DIR}/tests/particleIOcase)
 set_tests_properties(particleIO_vtkReader PROPERTIES FIXTURES_REQUIRED particleIOcase)
+
+swf_add_test(testCellList SOURCES testCellList.C LIBS swfParticles)

@@ -1,0 +1,423 @@
+// blockParticles, run as the user runs it, on small cases in temporary folders:
+// particle counts worked out by hand from the rules of regions.H, the paper's flap tank
+// (count, spacing, no fluid in a wall, a beach wall without gaps), and the errors of bad
+// dictionaries (exit code, file and line, an existing 0/ left as it was).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "particleIO.H"
+
+namespace fs = std::filesystem;
+using namespace swf;
+
+namespace {
+
+std::string readFile(const fs::path& p)
+{
+    std::ifstream is(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << is.rdbuf();
+    return ss.str();
+}
+
+void writeFile(const fs::path& p, const std::string& text)
+{
+    fs::create_directories(p.parent_path());
+    std::ofstream os(p, std::ios::binary);
+    os << text;
+}
+
+// A case folder <tmp>/swfBlockParticles_<test>_<pid>/case, removed afterwards.
+class TempCase
+{
+public:
+    TempCase()
+    {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        root_ = fs::temp_directory_path() /
+                ("swfBlockParticles_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+                 std::to_string(::getpid()));
+        fs::remove_all(root_);
+        fs::create_directories(root_);
+        dir_ = root_ / "case";
+    }
+    ~TempCase() { std::error_code ec; fs::remove_all(root_, ec); }
+    const fs::path& dir() const { return dir_; }
+    fs::path dictFile() const { return dir_ / "system" / "blockParticlesDict"; }
+    void writeDict(const std::string& text) const { writeFile(dictFile(), text); }
+
+    // Runs blockParticles -case <dir>; returns its exit code, keeps stdout and stderr.
+    int run()
+    {
+        const fs::path out = root_ / "stdout", err = root_ / "stderr";
+        const std::string cmd = std::string("'") + SWF_BLOCKPARTICLES_EXE + "' -case '" + dir_.string() + "' > '" +
+                                out.string() + "' 2> '" + err.string() + "'";
+        const int status = std::system(cmd.c_str());
+        stdout_ = readFile(out);
+        stderr_ = readFile(err);
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+    // makeCase of the flap tank into this case folder.
+    int makeFlapTank(const std::string& args) const
+    {
+        const std::string cmd = std::string("bash '") + SWF_MAKECASE_FLAPTANK + "' " + args + " -o '" + dir_.string() +
+                                "' > '" + (root_ / "makeCase.log").string() + "' 2>&1";
+        const int status = std::system(cmd.c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+    const std::string& out() const { return stdout_; }
+    const std::string& err() const { return stderr_; }
+
+private:
+    fs::path root_, dir_;
+    std::string stdout_, stderr_;
+};
+
+// Points in square buckets of size `cell`, for nearest-point queries within one cell.
+class Buckets
+{
+public:
+    explicit Buckets(double cell) : cell_(cell) {}
+    void insert(double x, double z) { map_[key(ix(x), ix(z))].push_back({x, z}); }
+    // Distance to the nearest stored point within `cell` (or `cell` if none), excluding
+    // the point itself (distance 0) when skipSelf.
+    double nearest(double x, double z, bool skipSelf = false) const
+    {
+        double best = cell_ * cell_;
+        for (long a = ix(x) - 1; a <= ix(x) + 1; ++a)
+            for (long b = ix(z) - 1; b <= ix(z) + 1; ++b)
+            {
+                const auto it = map_.find(key(a, b));
+                if (it == map_.end()) continue;
+                for (const auto& p : it->second)
+                {
+                    const double d2 = (p[0] - x) * (p[0] - x) + (p[1] - z) * (p[1] - z);
+                    if (skipSelf && d2 == 0) continue;
+                    best = std::min(best, d2);
+                }
+            }
+        return std::sqrt(best);
+    }
+
+private:
+    double cell_;
+    std::map<std::pair<long, long>, std::vector<std::array<double, 2>>> map_;
+    long ix(double v) const { return long(std::floor(v / cell_)); }
+    static std::pair<long, long> key(long a, long b) { return {a, b}; }
+};
+
+std::size_t countOf(const ParticleSet& P, ParticleType t) { return P.count(t); }
+
+} // namespace
+
+// ---------------------------------------------------------------------------------
+// Counts by hand
+// ---------------------------------------------------------------------------------
+
+TEST(BlockParticles, boxCountsByHand)
+{
+    TempCase c;
+    c.writeDict("dx 1;\n"
+                "regions\n"
+                "{\n"
+                "    water { type fluidBox; min (0 0); max (10 5); }\n"
+                "    box   { type wall; outline ((0 0) (10 0) (10 5) (0 5) (0 0)); layers 4; }\n"
+                "}\n");
+    ASSERT_EQ(c.run(), 0) << c.err();
+    const ParticleSet P = readParticleTime(c.dir(), "0");
+
+    // Fluid: the lattice ((i+1/2) dx, (k+1/2) dx) inside [0,10] x [0,5]: 10 x 5 = 50. None
+    // is removed: the nearest wall particle (first layer, dx/2 outside) is 1 dx away, more
+    // than the 0.75 dx of the removal rule.
+    EXPECT_EQ(countOf(P, ParticleType::fluid), 50u);
+    // Walls, from the rules of regions.H (verified against regions.C): walking the outline
+    // clockwise, the right-hand side is outside the box. Each segment lays 4 rows at
+    // (k+1/2) dx from it, dx apart along it, on its own lattice prolonged beyond its ends,
+    // and keeps the candidates closer than 4 dx (the band) for which it is the nearest
+    // segment; on a tie (the outside of a corner, where the nearest point of both segments
+    // is the corner itself) the earlier segment keeps it. So:
+    //   * along the sides: 4 rows x length: bottom 4 x 10, right 4 x 5, top 4 x 10, left 4 x 5 = 120;
+    //   * each of the 4 convex corners: the 4 x 4 lattice points outside it that lie within
+    //     4 dx of the corner, (a+1/2)^2 + (b+1/2)^2 < 16 for a, b = 0..3: 16 less the 3
+    //     outermost ((3,3), (2,3), (3,2)) = 13; 4 x 13 = 52. (The missing 3 are more than
+    //     5 dx from the nearest fluid particle, outside every support of 3.99 dx.)
+    // Total 120 + 52 = 172.
+    EXPECT_EQ(countOf(P, ParticleType::wall), 172u);
+    EXPECT_EQ(countOf(P, ParticleType::body), 0u);
+    EXPECT_EQ(P.size(), 222u);
+    EXPECT_DOUBLE_EQ(P.dx, 1.0);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        // Everything on the one lattice anchored at the origin (regions.H).
+        EXPECT_DOUBLE_EQ(P.x[i] - std::floor(P.x[i]), 0.5);
+        EXPECT_DOUBLE_EQ(P.z[i] - std::floor(P.z[i]), 0.5);
+        const bool insideBox = P.x[i] > 0 && P.x[i] < 10 && P.z[i] > 0 && P.z[i] < 5;
+        EXPECT_EQ(insideBox, P.isFluid(i)) << "(" << P.x[i] << ", " << P.z[i] << ")";
+        // Walls within the 4-layer band around the box.
+        if (!P.isFluid(i))
+        {
+            EXPECT_TRUE(P.x[i] > -4 && P.x[i] < 14 && P.z[i] > -4 && P.z[i] < 9) << "(" << P.x[i] << ", " << P.z[i] << ")";
+        }
+    }
+    // Ids are the generation order.
+    for (std::size_t i = 0; i < P.size(); ++i) EXPECT_EQ(P.id[i], std::int64_t(i));
+    EXPECT_NE(c.out().find("Smallest distance between particles 1 m = 1 dx"), std::string::npos) << c.out();
+}
+
+TEST(BlockParticles, scaleMultipliesEveryLength)
+{
+    // The same box with scale 0.01: the same counts, positions x 0.01, dx = 0.01 m.
+    TempCase c;
+    c.writeDict("scale 0.01;\ndx 1;\n"
+                "regions\n"
+                "{\n"
+                "    water { type fluidBox; min (0 0); max (10 5); }\n"
+                "    box   { type wall; outline ((0 0) (10 0) (10 5) (0 5) (0 0)); }\n"   // layers 4 by default
+                "}\n");
+    ASSERT_EQ(c.run(), 0) << c.err();
+    const ParticleSet P = readParticleTime(c.dir(), "0");
+    EXPECT_EQ(countOf(P, ParticleType::fluid), 50u);
+    EXPECT_EQ(countOf(P, ParticleType::wall), 172u);
+    EXPECT_DOUBLE_EQ(P.dx, 0.01);
+    double xmax = -1;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.isFluid(i)) xmax = std::max(xmax, P.x[i]);
+    EXPECT_NEAR(xmax, 0.095, 1e-15);    // 9.5 dx, rounded once
+}
+
+// ---------------------------------------------------------------------------------
+// The paper's flap tank
+// ---------------------------------------------------------------------------------
+
+TEST(BlockParticles, paperFlapTank)
+{
+    TempCase c;
+    ASSERT_EQ(c.makeFlapTank("0.25 -resolution 100"), 0);
+    ASSERT_EQ(c.run(), 0) << c.err();
+    const ParticleSet P = readParticleTime(c.dir(), "0");
+    const double lambda = 0.25, dx = lambda / 100;
+    EXPECT_NEAR(P.dx, dx, 1e-15);
+
+    // physics.md §2/§6: 66 690 particles in the paper; the inferred geometry (flat 5 lambda,
+    // then a 1:2.5 beach) gives 66 000-66 700. 5 % is the brief's bound: a geometry off by
+    // a wavelength of channel (6 %) or a missing wall (4 layers x 800 = 5 %) leaves it.
+    EXPECT_NEAR(double(P.size()), 66690.0, 0.05 * 66690);
+    // The water polygon holds 6.25 lambda^2 / dx^2 = 62 500 lattice points (physics.md §6);
+    // the 0.75 dx rule removes only some of the points just above the beach (about one in
+    // ten of its ~320 columns would be a lot), so 1 %.
+    EXPECT_NEAR(double(countOf(P, ParticleType::fluid)), 62500.0, 0.01 * 62500);
+    ASSERT_EQ(P.bodyNames.size(), 1u);
+    EXPECT_EQ(P.bodyNames[0], "flap");
+
+    Buckets all(dx), boundary(dx), beachWall(dx);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        all.insert(P.x[i], P.z[i]);
+        if (!P.isFluid(i)) boundary.insert(P.x[i], P.z[i]);
+    }
+    const double toe = 5 * lambda, slope = 0.4;
+    const double tiny = 1e-9 * dx;    // positions are rounded lattice coordinates
+
+    double minDistance = dx;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        minDistance = std::min(minDistance, all.nearest(P.x[i], P.z[i], true));
+        const double x = P.x[i], z = P.z[i];
+        if (P.type[i] == std::uint8_t(ParticleType::body))
+        {
+            // The flap: 4 layers behind x = 0, from the bottom up.
+            EXPECT_EQ(P.bodyId[i], 0);
+            EXPECT_TRUE(x < 0 && x > -4 * dx && z > 0) << "flap particle at (" << x / dx << ", " << z / dx << ") dx";
+            continue;
+        }
+        if (P.type[i] == std::uint8_t(ParticleType::wall))
+        {
+            // Walls are below the bottom or below the beach (never in the water).
+            EXPECT_TRUE(z < tiny || z < slope * (x - toe) + tiny) << "wall at (" << x / dx << ", " << z / dx << ") dx";
+            continue;
+        }
+        // Fluid. Inside the water polygon and never in a wall: right of the flap's face and
+        // above the bottom by the lattice's dx/2 (the rows sit at (k+1/2) dx), below the
+        // still-water level, and strictly above the beach line z = 0.4 (x - 5 lambda).
+        EXPECT_GE(x, 0.5 * dx - tiny) << "fluid at (" << x / dx << ", " << z / dx << ") dx";
+        EXPECT_GE(z, 0.5 * dx - tiny) << "fluid at (" << x / dx << ", " << z / dx << ") dx";
+        EXPECT_LT(z, lambda) << "fluid at (" << x / dx << ", " << z / dx << ") dx";
+        const double aboveBeach = (z - slope * (x - toe)) / std::sqrt(1 + slope * slope);
+        EXPECT_GT(aboveBeach, 0.0) << "fluid at (" << x / dx << ", " << z / dx << ") dx";
+        // And no closer to a boundary particle than the removal rule's 0.75 dx.
+        EXPECT_GE(boundary.nearest(x, z), 0.75 * dx - tiny) << "fluid at (" << x / dx << ", " << z / dx << ") dx";
+    }
+    // blockParticles refuses anything below dx/2; the lattices of the bottom and the beach
+    // meet at the toe, where the closest pair is.
+    EXPECT_GE(minDistance, 0.5 * dx);
+
+    // The beach wall: every particle has a neighbour within 1.1 dx (the lattice's
+    // nearest neighbour is 1 dx away; 10 % for the seam with the bottom's lattice).
+    std::size_t beach = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.type[i] == std::uint8_t(ParticleType::wall) && P.x[i] > toe)
+        {
+            ++beach;
+            EXPECT_LT(all.nearest(P.x[i], P.z[i], true), 1.1 * dx) << "(" << P.x[i] / dx << ", " << P.z[i] / dx << ") dx";
+        }
+    // 4 layers along the beach's 3.23 lambda = 323 dx (and the bottom's prolongation past
+    // the toe): about 1 300.
+    EXPECT_GT(beach, 4u * 320u);
+
+    // No gap in the 4 layers, from the bottom before the toe up the beach: every point of
+    // the band (within 4 dx of the wall surface, on the wall's side; sampled every dx/10)
+    // has a wall particle within 0.9 dx. On one square lattice the farthest point is a
+    // cell centre, dx/sqrt 2 = 0.71 dx from its corners; at the seam where the bottom's
+    // lattice meets the beach's (just past the toe) it is 0.83 dx (measured). One missing
+    // particle leaves its own site 1 dx from any other, so 0.9 dx catches any hole.
+    auto distanceToSegment = [](double px, double pz, double ax, double az, double bx, double bz) {
+        const double tx = bx - ax, tz = bz - az, l2 = tx * tx + tz * tz;
+        const double s = std::clamp(((px - ax) * tx + (pz - az) * tz) / l2, 0.0, 1.0);
+        return std::hypot(px - ax - s * tx, pz - az - s * tz);
+    };
+    double worst = 0;
+    std::size_t samples = 0;
+    for (double x = 4 * lambda; x < 7.8 * lambda; x += 0.1 * dx)
+        for (double z = -4 * dx; z < 0.4 * (x - toe); z += 0.1 * dx)
+        {
+            const bool wallSide = x <= toe ? z < 0 : z < slope * (x - toe);
+            const double d = std::min(distanceToSegment(x, z, 0, 0, toe, 0),
+                                      distanceToSegment(x, z, toe, 0, 8 * lambda, 1.2 * lambda));
+            if (!wallSide || d >= 4 * dx) continue;
+            ++samples;
+            worst = std::max(worst, boundary.nearest(x, z));
+        }
+    EXPECT_GT(samples, 100000u);
+    EXPECT_LT(worst, 0.9 * dx);
+    RecordProperty("worstGapOverDx", std::to_string(worst / dx));
+}
+
+// ---------------------------------------------------------------------------------
+// Bad input
+// ---------------------------------------------------------------------------------
+
+namespace {
+
+struct BadCase
+{
+    const char* name;
+    const char* dict;
+    int line;                        // where the error must point
+    std::vector<std::string> words;  // and what else the message must say
+};
+
+// A valid box case to start from; each bad case breaks one thing.
+const BadCase badCases[] = {
+    {"missing semicolon",
+     "dx 1;\n"
+     "regions\n"
+     "{\n"
+     "    water\n"
+     "    {\n"
+     "        type fluidBox\n"                 // line 6
+     "        min (0 0);\n"
+     "        max (10 5);\n"
+     "    }\n"
+     "    box { type wall; outline ((0 0) (10 0) (10 5) (0 5) (0 0)); }\n"
+     "}\n",
+     6, {"missing ';'", "type"}},
+    {"extra closing brace",
+     "dx 1;\n"
+     "regions\n"
+     "{\n"
+     "    water { type fluidBox; min (0 0); max (10 5); }\n"
+     "    box { type wall; outline ((0 0) (10 0) (10 5) (0 5) (0 0)); }\n"
+     "}\n"
+     "}\n",                                 // line 7
+     7, {"unbalanced '}'"}},
+    {"missing closing brace",
+     "dx 1;\n"
+     "regions\n"
+     "{\n"                                  // line 3: the dictionary left open
+     "    water { type fluidBox; min (0 0); max (10 5); }\n"
+     "    box { type wall; outline ((0 0) (10 0) (10 5) (0 5) (0 0)); }\n",
+     3, {"missing '}'", "regions"}},
+    {"unknown region type",
+     "dx 1;\n"
+     "regions\n"
+     "{\n"
+     "    water { type fluidBx; min (0 0); max (10 5); }\n"   // line 4
+     "    box { type wall; outline ((0 0) (10 0) (10 5) (0 5) (0 0)); }\n"
+     "}\n",
+     4, {"'fluidBx'", "fluidBox fluidPolygon wall slope body", "did you mean 'fluidBox'"}},
+    {"negative dx",
+     "scale 1;\n"
+     "dx -0.5;\n"                           // line 2
+     "regions\n"
+     "{\n"
+     "    water { type fluidBox; min (0 0); max (10 5); }\n"
+     "    box { type wall; outline ((0 0) (10 0) (10 5) (0 5) (0 0)); }\n"
+     "}\n",
+     2, {"dx", "positive"}},
+    {"fluid outside every wall",
+     "dx 1;\n"
+     "regions\n"
+     "{\n"
+     "    box { type wall; outline ((0 0) (10 0) (10 5) (0 5) (0 0)); }\n"
+     "    water\n"                          // line 5
+     "    {\n"
+     "        type fluidBox;\n"
+     "        min (30 0);\n"
+     "        max (40 5);\n"
+     "    }\n"
+     "}\n",
+     5, {"water", "outside every wall"}},
+};
+
+} // namespace
+
+TEST(BlockParticles, badInputIsRefusedAndLeavesZeroAlone)
+{
+    for (const BadCase& b : badCases)
+    {
+        SCOPED_TRACE(b.name);
+        TempCase c;
+        c.writeDict(b.dict);
+        // An earlier 0/ that must survive byte for byte (and nothing added beside it).
+        const std::string dummy = "<VTKFile> not really: the particles of an earlier run\n";
+        writeFile(c.dir() / "0" / "particles.vtp", dummy);
+        const int rc = c.run();
+        EXPECT_NE(rc, 0);
+        const std::string where = c.dictFile().string() + ":" + std::to_string(b.line) + ":";
+        EXPECT_NE(c.err().find(where), std::string::npos) << "expected " << where << " in:\n" << c.err();
+        for (const auto& w : b.words) EXPECT_NE(c.err().find(w), std::string::npos) << "expected '" << w << "' in:\n" << c.err();
+        EXPECT_EQ(readFile(c.dir() / "0" / "particles.vtp"), dummy);
+        std::vector<std::string> entries;
+        for (const auto& e : fs::directory_iterator(c.dir())) entries.push_back(e.path().filename().string());
+        std::sort(entries.begin(), entries.end());
+        EXPECT_EQ(entries, (std::vector<std::string>{"0", "system"}));     // no 0.tmp, no .pvd
+        std::vector<std::string> zero;
+        for (const auto& e : fs::directory_iterator(c.dir() / "0")) zero.push_back(e.path().filename().string());
+        EXPECT_EQ(zero, (std::vector<std::string>{"particles.vtp"}));
+    }
+}
+
+TEST(BlockParticles, goodInputReplacesZero)
+{
+    // The counterpart of the test above: a valid dictionary does replace an old 0/.
+    TempCase c;
+    c.writeDict(badCases[0].dict);
+    std::string fixed = badCases[0].dict;
+    fixed.replace(fixed.find("type fluidBox\n"), 14, "type fluidBox;\n");
+    c.writeDict(fixed);
+    writeFile(c.dir() / "0" / "particles.vtp", "old");
+    ASSERT_EQ(c.run(), 0) << c.err();
+    EXPECT_EQ(readParticleTime(c.dir(), "0").size(), 222u);
+}

@@ -1,0 +1,200 @@
+// Flap wavemaker kinematics (flapWavemaker.H, physics.md eqs. 20-21): theta0 from the
+// transfer function and the stroke convention, and a rigid rotation about the hinge
+// whose velocity and acceleration are the time derivatives of its positions.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "flapWavemaker.H"
+
+using namespace swf;
+
+namespace {
+
+const double lambda = 0.25, dx = lambda / 100, g = 9.81;
+
+// The paper's flap: 4 layers of body particles behind x = 0, up to 1.3 lambda, and a
+// few fluid particles that move() must leave alone.
+ParticleSet flapParticles()
+{
+    ParticleSet P;
+    P.dx = dx;
+    P.bodyNames = {"flap"};
+    for (int k = 0; k < 4; ++k)
+        for (int j = 0; j < 130; ++j) P.add(-(k + 0.5) * dx, (j + 0.5) * dx, ParticleType::body, 0);
+    for (int j = 0; j < 5; ++j) P.add(0.5 * dx, (j + 0.5) * dx, ParticleType::fluid);
+    return P;
+}
+
+std::string waveProperties(const std::string& convention, const std::string& ramp,
+                           const std::string& hinge = "(0 0 0)")
+{
+    std::ostringstream os;
+    os << "type flap;\nbody flap;\nhinge " << hinge << ";\nwaterDepth " << lambda << ";\nwaveHeight " << lambda / 10
+       << ";\nwaveLength " << lambda << ";\nstrokeConvention " << convention << ";\nramp " << ramp << "\n";
+    return os.str();
+}
+
+struct Flap
+{
+    ParticleSet P = flapParticles();
+    Dictionary dict;
+    FlapWavemaker flap;
+    Flap(const std::string& convention = "linearTheory", const std::string& ramp = "{ type tanh; duration 2; }",
+         const std::string& hinge = "(0 0 0)")
+        : dict(Dictionary::parse(waveProperties(convention, ramp, hinge), "constant/waveProperties")),
+          flap(P, dict, g)
+    {
+    }
+};
+
+double deg(double rad) { return rad * 180 / M_PI; }
+
+} // namespace
+
+TEST(FlapWavemaker, theta0OfBothConventions)
+{
+    // physics.md eq. 20: H = lambda/10, d = lambda (kd = 2 pi), H/S = 1.68272:
+    // linear theory s = S/2 gives 1.70 deg, the paper's s = S gives 3.40 deg.
+    const Flap linear("linearTheory"), paper("paper");
+    // 0.005 deg: physics.md states two decimals.
+    EXPECT_NEAR(deg(linear.flap.theta0()), 1.70, 0.005);
+    EXPECT_NEAR(deg(paper.flap.theta0()), 3.40, 0.005);
+    // More sharply, from physics.md's 6-digit H/S (3e-6 relative; 1e-5 allows for it).
+    const double S = (lambda / 10) / 1.68272;
+    EXPECT_NEAR(linear.flap.theta0(), std::atan(S / 2 / lambda), 1e-5 * linear.flap.theta0());
+    EXPECT_NEAR(paper.flap.theta0(), std::atan(S / lambda), 1e-5 * paper.flap.theta0());
+    // The period from the dispersion relation (physics.md §2: 0.4002 s, 4 digits).
+    EXPECT_NEAR(linear.flap.period(), 0.4002, 5e-5);
+}
+
+TEST(FlapWavemaker, velocityAndAccelerationAreTimeDerivatives)
+{
+    const std::string ramps[] = {"{ type tanh; duration 2; }", "{ type cosine; duration 1.5; }", "{ type none; }"};
+    const std::string hinges[] = {"(0 0 0)", "(0.05 0 0.02)"};
+    for (const auto& ramp : ramps)
+        for (const auto& hinge : hinges)
+        {
+            const Flap F("paper", ramp, hinge);
+            const double T = F.flap.period(), omega = 2 * M_PI / T, th0 = F.flap.theta0();
+            const double d = 1e-5 * T;
+            for (double tOverT : {0.013, 0.27, 0.61, 1.13, 1.77, 2.4, 4.05})
+            {
+                const double t = tOverT * T;
+                for (std::size_t i = 0; i < F.P.size(); i += 37)
+                {
+                    const double x0 = F.P.x0[i], z0 = F.P.z0[i];
+                    const auto k = F.flap.kinematics(x0, z0, t);
+                    const auto kp = F.flap.kinematics(x0, z0, t + d), km = F.flap.kinematics(x0, z0, t - d);
+                    // Scales: the rotation's speed and acceleration at this radius (the ramp's
+                    // own rates, 3/(2T) and pi/(1.5T), are below omega).
+                    const double r = std::hypot(x0, z0) + 0.1;
+                    const double vScale = th0 * omega * r, aScale = th0 * omega * omega * r;
+                    // Central differences with d = 1e-5 T: truncation (omega d)^2 / 6 ~ 7e-10 and
+                    // round-off eps r / d ~ 1e-11 relative to the scales; 1e-6 (the brief's)
+                    // is far above both and far below any missing term (the ramp's derivative
+                    // term alone is ~1e-1 of the scale during the ramp).
+                    EXPECT_NEAR(k.u, (kp.x - km.x) / (2 * d), 1e-6 * vScale) << ramp << hinge << " t/T " << tOverT;
+                    EXPECT_NEAR(k.w, (kp.z - km.z) / (2 * d), 1e-6 * vScale) << ramp << hinge << " t/T " << tOverT;
+                    EXPECT_NEAR(k.ax, (kp.u - km.u) / (2 * d), 1e-6 * aScale) << ramp << hinge << " t/T " << tOverT;
+                    EXPECT_NEAR(k.az, (kp.w - km.w) / (2 * d), 1e-6 * aScale) << ramp << hinge << " t/T " << tOverT;
+                }
+            }
+        }
+}
+
+TEST(FlapWavemaker, startsAtTheInitialPositions)
+{
+    for (const std::string hinge : {"(0 0 0)", "(0.05 0 0.02)"})
+    {
+        const Flap F("paper", "{ type tanh; duration 2; }", hinge);
+        for (std::size_t i = 0; i < F.P.size(); ++i)
+        {
+            const auto k = F.flap.kinematics(F.P.x0[i], F.P.z0[i], 0.0);
+            // theta(0) = 0: only the rounding of (x0 - hinge) + hinge, 1e-16 m.
+            EXPECT_NEAR(k.x, F.P.x0[i], 1e-15);
+            EXPECT_NEAR(k.z, F.P.z0[i], 1e-15);
+            // The tanh ramp starts at rest in angle but not in angular speed:
+            // dtheta/dt(0) = theta0 (R' sin + R omega cos) = 0 since R(0) = 0, sin 0 = 0.
+            EXPECT_NEAR(k.u, 0.0, 1e-15);
+            EXPECT_NEAR(k.w, 0.0, 1e-15);
+        }
+    }
+}
+
+TEST(FlapWavemaker, rigidRotationAboutTheHinge)
+{
+    const double hx = 0.05, hz = 0.02;
+    const Flap F("paper", "{ type cosine; duration 1; }", "(0.05 0 0.02)");
+    const double T = F.flap.period();
+    double largestAngle = 0;
+    for (int n = 0; n <= 400; ++n)
+    {
+        const double t = 4.0 * T * n / 400;
+        const double th = F.flap.angle(t);
+        if (t > 2 * T) largestAngle = std::max(largestAngle, std::abs(th));
+        for (std::size_t i = 0; i < F.P.size(); i += 13)
+        {
+            const double rx = F.P.x0[i] - hx, rz = F.P.z0[i] - hz;
+            const auto k = F.flap.kinematics(F.P.x0[i], F.P.z0[i], t);
+            // The distance to the hinge is kept: a few roundings, 1e-12 relative.
+            const double r2 = rx * rx + rz * rz;
+            EXPECT_NEAR((k.x - hx) * (k.x - hx) + (k.z - hz) * (k.z - hz), r2, 1e-12 * r2);
+            // Turned by angle(t), top towards +x for theta > 0 (physics.md eq. 21:
+            // x = x0 + z0 tan theta): relative position = R(-theta) (rx, rz). 1e-12 relative.
+            const double c = std::cos(th), s = std::sin(th), r = std::sqrt(r2);
+            EXPECT_NEAR(k.x - hx, rx * c + rz * s, 1e-12 * r);
+            EXPECT_NEAR(k.z - hz, -rx * s + rz * c, 1e-12 * r);
+            // The velocity is perpendicular to the radius (rotation, no stretching).
+            EXPECT_NEAR(k.u * (k.x - hx) + k.w * (k.z - hz), 0.0, 1e-12 * r * r * F.flap.theta0() * 20);
+        }
+    }
+    // After the ramp the angle reaches theta0 (sampled 100 times a period: within
+    // 1 - cos(pi/100) = 5e-4 of the peak).
+    EXPECT_NEAR(largestAngle, F.flap.theta0(), 1e-3 * F.flap.theta0());
+}
+
+TEST(FlapWavemaker, moveSetsTheBodyOnly)
+{
+    Flap F("paper");
+    const double t = 1.3 * F.flap.period();
+    ParticleSet P = F.P;
+    F.flap.move(P, t);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (P.type[i] == std::uint8_t(ParticleType::body))
+        {
+            const auto k = F.flap.kinematics(P.x0[i], P.z0[i], t);
+            EXPECT_EQ(P.x[i], k.x);
+            EXPECT_EQ(P.z[i], k.z);
+            EXPECT_EQ(P.u[i], k.u);
+            EXPECT_EQ(P.w[i], k.w);
+        }
+        else
+        {
+            EXPECT_EQ(P.x[i], F.P.x[i]);
+            EXPECT_EQ(P.u[i], 0.0);
+        }
+    }
+}
+
+TEST(FlapWavemaker, unknownBodyIsRefused)
+{
+    const ParticleSet P = flapParticles();
+    const Dictionary d = Dictionary::parse("type flap;\nbody paddle;\nwaterDepth 0.25;\nwaveHeight 0.025;\nwaveLength 0.25;\n",
+                                           "constant/waveProperties");
+    try
+    {
+        FlapWavemaker f(P, d, g);
+        FAIL() << "a body that is not in the particles was accepted";
+    }
+    catch (const FatalError& e)
+    {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("constant/waveProperties:2"), std::string::npos) << m;
+        EXPECT_NE(m.find("paddle"), std::string::npos) << m;
+        EXPECT_NE(m.find("flap"), std::string::npos) << m;    // names the bodies there are
+    }
+}

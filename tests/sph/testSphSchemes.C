@@ -1,0 +1,110 @@
+// system/sphSchemes (sphSchemes.H): presets, and the messages for unknown names,
+// unknown keywords and a combination that cannot work.
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <variant>
+
+#include "sphSchemes.H"
+
+using namespace swf;
+
+namespace {
+
+SphSchemes read(const std::string& text) { return SphSchemes::read(Dictionary::parse(text, "system/sphSchemes")); }
+
+// The FatalError message of reading `text` ("" if it reads).
+std::string errorOf(const std::string& text)
+{
+    try
+    {
+        read(text);
+    }
+    catch (const FatalError& e)
+    {
+        return e.what();
+    }
+    return "";
+}
+
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+} // namespace
+
+TEST(SphSchemes, presets)
+{
+    const SphSchemes paper = read("preset paper;\n");
+    EXPECT_EQ(paper.preset, "paper");
+    EXPECT_EQ(paper.massRule, MassRule::numberDensity);          // m_i = rho_i / sum_j W_ij
+    // The paper's other choices (physics.md): Bonet-Lok, Shepard, shifting, 0.65, 0.075 dx[m].
+    EXPECT_TRUE(std::holds_alternative<BonetLokCorrection>(paper.gradientCorrection));
+    EXPECT_TRUE(std::holds_alternative<ShepardDensityFilter>(paper.densityFilter));
+    EXPECT_TRUE(paper.shifting.enabled);
+    EXPECT_TRUE(paper.freeSurface.detect);
+    EXPECT_DOUBLE_EQ(paper.freeSurface.threshold, 0.65);
+    EXPECT_TRUE(paper.freeSurfaceCorrection.enabled);
+    EXPECT_DOUBLE_EQ(paper.freeSurfaceCorrection.factor(0.0025), 0.075 * 0.0025);
+    EXPECT_EQ(paper.kernelName, "quintic");
+    EXPECT_DOUBLE_EQ(paper.smoothingLengthRatio, 1.33);
+
+    const SphSchemes deflt = read("");
+    EXPECT_EQ(deflt.preset, "default");
+    EXPECT_EQ(deflt.massRule, MassRule::constant);
+    EXPECT_EQ(read("preset default;\n").massRule, MassRule::constant);
+
+    // An entry overrides its preset.
+    EXPECT_EQ(read("preset paper;\nmassRule constant;\n").massRule, MassRule::constant);
+    EXPECT_EQ(read("massRule numberDensity;\n").massRule, MassRule::numberDensity);
+    EXPECT_TRUE(std::holds_alternative<NoKernelGradientCorrection>(
+        read("preset paper;\nkernelGradientCorrection { type none; }\n").gradientCorrection));
+}
+
+TEST(SphSchemes, unknownModelNameListsTheValidOnes)
+{
+    const std::string e = errorOf("preset paper;\nviscosity { type lamniar; }\n");
+    // Where (file:line), what, the valid choices and the nearest one.
+    EXPECT_TRUE(has(e, "system/sphSchemes:2")) << e;
+    EXPECT_TRUE(has(e, "'lamniar'")) << e;
+    EXPECT_TRUE(has(e, "laminar artificial laminarArtificial none")) << e;
+    EXPECT_TRUE(has(e, "did you mean 'laminar'")) << e;
+
+    const std::string k = errorOf("kernel wendlandC3;\n");
+    EXPECT_TRUE(has(k, "system/sphSchemes:1")) << k;
+    EXPECT_TRUE(has(k, "quintic wendlandC2")) << k;
+    EXPECT_TRUE(has(k, "did you mean 'wendlandC2'")) << k;
+
+    const std::string p = errorOf("preset papr;\n");
+    EXPECT_TRUE(has(p, "did you mean 'paper'")) << p;
+}
+
+TEST(SphSchemes, unknownKeywordInASubDictionary)
+{
+    const std::string e = errorOf("shifting\n{\n    type xu;\n    coeficient 0.04;\n}\n");
+    EXPECT_TRUE(has(e, "system/sphSchemes:4")) << e;
+    EXPECT_TRUE(has(e, "unknown keyword 'coeficient'")) << e;
+    EXPECT_TRUE(has(e, "did you mean 'coefficient'")) << e;
+
+    const std::string top = errorOf("kernal quintic;\n");
+    EXPECT_TRUE(has(top, "unknown keyword 'kernal'")) << top;
+    EXPECT_TRUE(has(top, "did you mean 'kernel'")) << top;
+}
+
+TEST(SphSchemes, freeSurfaceCorrectionNeedsDetection)
+{
+    // Shifting is told to shift the surface too, so that only the velocity correction
+    // lacks the detection.
+    const std::string e = errorOf("freeSurface { type none; }\n"
+                                  "freeSurfaceVelocityCorrection { type ozbulut; }\n"
+                                  "shifting { type xu; shiftFreeSurface yes; }\n");
+    EXPECT_FALSE(e.empty());
+    EXPECT_TRUE(has(e, "freeSurfaceVelocityCorrection")) << e;
+    EXPECT_TRUE(has(e, "freeSurface {")) << e;      // says what to add
+    EXPECT_TRUE(has(e, "system/sphSchemes:2")) << e;
+
+    // Without the correction the same file reads.
+    EXPECT_EQ(errorOf("freeSurface { type none; }\n"
+                      "freeSurfaceVelocityCorrection { type none; }\n"
+                      "shifting { type xu; shiftFreeSurface yes; }\n"),
+              "");
+}
