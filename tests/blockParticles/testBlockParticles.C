@@ -276,8 +276,9 @@ TEST(BlockParticles, paperFlapTank)
     // the toe): about 1 300.
     EXPECT_GT(beach, 4u * 320u);
 
-    // No gap in the 4 layers, from the bottom before the toe up the beach: every point of
-    // the band (within 4 dx of the wall surface, on the wall's side; sampled every dx/10)
+    // No gap in the 4 layers, from the top of the flap down to the bottom and along it up
+    // the beach: every point of the band (within 4 dx of the wall surface, on the wall's
+    // side; sampled every dx/10)
     // has a wall particle within 0.9 dx. On one square lattice the farthest point is a
     // cell centre, dx/sqrt 2 = 0.71 dx from its corners; at the seam where the bottom's
     // lattice meets the beach's (just past the toe) it is 0.83 dx (measured). One missing
@@ -289,7 +290,16 @@ TEST(BlockParticles, paperFlapTank)
     };
     double worst = 0;
     std::size_t samples = 0;
-    for (double x = 4 * lambda; x < 7.8 * lambda; x += 0.1 * dx)
+    // The flap's band, and the corner below it that extendStart seals (the square
+    // -4 dx < x < 0, -4 dx < z < 0).
+    for (double x = -3.95 * dx; x < 0; x += 0.1 * dx)
+        for (double z = -3.95 * dx; z < 1.3 * lambda; z += 0.1 * dx)
+        {
+            ++samples;
+            worst = std::max(worst, boundary.nearest(x, z));
+        }
+    // The bottom and the beach.
+    for (double x = 0; x < 7.8 * lambda; x += 0.1 * dx)
         for (double z = -4 * dx; z < 0.4 * (x - toe); z += 0.1 * dx)
         {
             const bool wallSide = x <= toe ? z < 0 : z < slope * (x - toe);

@@ -116,8 +116,8 @@ TEST(FlapWavemaker, startsAtTheInitialPositions)
             // theta(0) = 0: only the rounding of (x0 - hinge) + hinge, 1e-16 m.
             EXPECT_NEAR(k.x, F.P.x0[i], 1e-15);
             EXPECT_NEAR(k.z, F.P.z0[i], 1e-15);
-            // The tanh ramp starts at rest in angle but not in angular speed:
-            // dtheta/dt(0) = theta0 (R' sin + R omega cos) = 0 since R(0) = 0, sin 0 = 0.
+            // The ramp starts from rest: dtheta/dt(0) = theta0 (R'(0) sin 0 + R(0) omega cos 0)
+            // = 0 since R(0) = 0 (without a ramp the flap would start at theta0 omega).
             EXPECT_NEAR(k.u, 0.0, 1e-15);
             EXPECT_NEAR(k.w, 0.0, 1e-15);
         }
@@ -196,5 +196,23 @@ TEST(FlapWavemaker, unknownBodyIsRefused)
         EXPECT_NE(m.find("constant/waveProperties:2"), std::string::npos) << m;
         EXPECT_NE(m.find("paddle"), std::string::npos) << m;
         EXPECT_NE(m.find("flap"), std::string::npos) << m;    // names the bodies there are
+    }
+}
+
+TEST(FlapWavemaker, misspeltKeywordIsRefused)
+{
+    const ParticleSet P = flapParticles();
+    const Dictionary d = Dictionary::parse(waveProperties("paper", "{ type none; }") + "waveHieght 0.03;\n",
+                                           "constant/waveProperties");
+    try
+    {
+        FlapWavemaker f(P, d, g);
+        FAIL() << "a misspelt keyword was accepted";
+    }
+    catch (const FatalError& e)
+    {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("constant/waveProperties:9"), std::string::npos) << m;
+        EXPECT_NE(m.find("did you mean 'waveHeight'"), std::string::npos) << m;
     }
 }

@@ -90,6 +90,31 @@ TEST(SphSchemes, unknownKeywordInASubDictionary)
     EXPECT_TRUE(has(top, "did you mean 'kernel'")) << top;
 }
 
+TEST(SphSchemes, everySubDictionaryRefusesUnknownKeywords)
+{
+    // Each model's sub-dictionary checks its own keywords: a misspelt option is never
+    // silently ignored.
+    const char* entries[] = {
+        "kernelGradientCorrection { type bonetLok; minDeterminat 0.1; }",
+        "viscosity { type artificial; alpha 0.01; alhpa 0.02; }",
+        "densityFilter { type shepard; strength 1; }",
+        "densityDiffusion { type fourtakas; delta 0.1; deltta 0.2; }",
+        "freeSurface { type neighbourCount; treshold 0.6; }",
+        "freeSurfaceVelocityCorrection { type ozbulut; epsilon 0.075; epsilonUnit dimensionless; }",
+        "shifting { type xu; shiftFreeSurfac yes; }",
+        "wallTreatment { type dynamic; layers 4; }",
+        "soundSpeed { reference waveCelerity; coeficient 40; }",
+        "timeStep { CFL 0.4; CLF 0.3; }",
+        "checks { densityRange (0.8 1.2); densitRange (0.9 1.1); }",
+    };
+    for (const char* entry : entries)
+    {
+        const std::string e = errorOf(std::string("preset paper;\n") + entry + "\n");
+        EXPECT_TRUE(has(e, "system/sphSchemes:2")) << entry << "\n" << e;
+        EXPECT_TRUE(has(e, "unknown keyword")) << entry << "\n" << e;
+    }
+}
+
 TEST(SphSchemes, freeSurfaceCorrectionNeedsDetection)
 {
     // Shifting is told to shift the surface too, so that only the velocity correction
