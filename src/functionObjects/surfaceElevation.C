@@ -12,6 +12,9 @@ std::optional<double> SurfaceElevation::surfaceHeight(const ParticleSet& P, doub
 {
     return std::visit([&](const auto& kernel) -> std::optional<double> {
         const double support = kernel.support();
+        // The particle volume at rest, dx^2: m/rho would inflate the surface particles of
+        // the paper's number-density mass rule (their truncated sum_j W) and lift eta.
+        const double volume = dx_ * dx_;
         std::vector<double> cx, cz, cv;
         double zTop = -std::numeric_limits<double>::max(), zBottom = std::numeric_limits<double>::max();
         for (std::size_t j = 0; j < P.size(); ++j)
@@ -19,7 +22,7 @@ std::optional<double> SurfaceElevation::surfaceHeight(const ParticleSet& P, doub
             if (P.type[j] != std::uint8_t(ParticleType::fluid) || std::abs(P.x[j] - xg) >= support) continue;
             cx.push_back(P.x[j] - xg);
             cz.push_back(P.z[j]);
-            cv.push_back(P.mass[j] / P.rho[j]);
+            cv.push_back(volume);
             zTop = std::max(zTop, P.z[j]);
             zBottom = std::min(zBottom, P.z[j]);
         }

@@ -4,7 +4,7 @@
 //
 //   eta(x_g) = z* - stillWaterLevel,  z* the highest z where the SPH-interpolated fluid
 //   fraction on the vertical through the gauge,
-//       c(z) = sum_{j fluid} V_j W(|(x_g, z) - r_j|),   V_j = m_j / rho_j,
+//       c(z) = sum_{j fluid} V W(|(x_g, z) - r_j|),   V = dx^2 (the volume at rest),
 //   equals 1/2 (c is 1 inside the water and 0 above it).
 //
 // c is sampled from above the highest fluid particle downwards in steps of dx/4 and

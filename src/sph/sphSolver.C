@@ -109,7 +109,8 @@ void SphSolver::searchNeighbours()
     const auto t0 = Clock::now();
     if (!rebuild_)
     {
-        // A pair can close in by twice the largest displacement since the search.
+        // A pair can close in by twice the largest displacement since the search, and the
+        // list serves until the end of the step: allow for one more step's motion.
         double d2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : d2)
         for (std::size_t i = 0; i < P_.size(); ++i)
@@ -117,7 +118,7 @@ void SphSolver::searchNeighbours()
             const double ex = P_.x[i] - xBuild_[i], ez = P_.z[i] - zBuild_[i];
             d2 = std::max(d2, ex * ex + ez * ez);
         }
-        rebuild_ = 2.0 * std::sqrt(d2) >= skin_;
+        rebuild_ = 2.0 * (std::sqrt(d2) + lastStepMotion_) >= skin_;
     }
     if (rebuild_)
     {
@@ -221,6 +222,8 @@ void SphSolver::moveBodies(double t)
 void SphSolver::predict(double t, double dt)
 {
     const auto t0 = Clock::now();
+    // Bound on a particle's motion in this step (shifting moves it far less), for the next search.
+    lastStepMotion_ = 1.5 * maxSpeed() * dt;
     const bool dynamicWalls = schemes_.wallTreatment == WallTreatment::dynamic;
     const double half = 0.5 * dt;
 #pragma omp parallel for schedule(static)

@@ -109,6 +109,7 @@ private:
     std::array<double, nPhases> phaseSeconds_{};
     double bodyTime_ = 0;               // time of the bodies' current pose
     bool rebuild_ = true;
+    double lastStepMotion_ = 0;
     long builds_ = 0;
     std::vector<double> xBuild_, zBuild_;   // positions at the last neighbour search
 

@@ -1,0 +1,74 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# Speed against error: the flap tank (lambda = 0.25 m) at several resolutions and
+# scheme choices. For each run: wall time, particle-steps per second, and the errors
+# waveEnergy reports (frequency, wave height against the target, energy, decay).
+#
+#   bench/speedError.sh [-periods P] [-o DIR] [RUN ...]
+#
+#   RUN   name:resolution:"sphSchemes lines"   (default: the study below)
+# Writes DIR/speedError.csv, DIR/speedError.md and DIR/speedError.png (error against
+# wall time, one point per run, the Pareto front marked).
+#------------------------------------------------------------------------------
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"; root="$here/.."
+periods=12; out="${SWF_BENCH_DIR:-/tmp/swfBench}/speedError"; runs=()
+while [ $# -gt 0 ]; do
+    case "$1" in
+        -periods) periods="$2"; shift 2 ;;
+        -o) out="$2"; shift 2 ;;
+        *) runs+=("$1"); shift ;;
+    esac
+done
+if [ ${#runs[@]} -eq 0 ]; then
+    runs=(
+        "paper-R20:20:"
+        "paper-R25:25:"
+        "paper-R30:30:"
+        "default-R20:20:preset default;"
+        "default-R25:25:preset default;"
+        "default-R30:30:preset default;"
+        "noGradientCorrection-R25:25:kernelGradientCorrection { type none; }"
+        "noShepard-R25:25:densityFilter { type none; }"
+        "noFreeSurfaceCorrection-R25:25:freeSurfaceVelocityCorrection { type none; }"
+        "noShifting-R25:25:shifting { type none; }"
+        "constantMass-R25:25:massRule constant;"
+        "wendland-R25:25:kernel wendlandC2; smoothingLengthRatio 2;"
+        "adami-R25:25:wallTreatment { type adami; }"
+        "c0flow10-R25:25:soundSpeed { reference flowSpeed; speed 1.57; coefficient 10; } timeStep { CFL 0.4; velocity maxSpeed; }"
+    )
+fi
+bin="${SWF_BUILD_DIR:-$root/build}/bin"
+mkdir -p "$out"
+csv="$out/speedError.csv"
+echo "run,resolution,particles,steps,wallSeconds,particleStepsPerSecond,fError,heightError,energyError,decay" > "$csv"
+for spec in "${runs[@]}"; do
+    IFS=: read -r name res schemes <<< "$spec"
+    case="$out/$name"
+    "$root/tutorials/flapWaveTank/makeCase" 0.25 -resolution "$res" -periods "$periods" -o "$case" > /dev/null
+    (
+        cd "$case"
+        if [ -n "$schemes" ]; then
+            for key in $(printf '%s\n' "$schemes" | grep -o '^[a-zA-Z]*\|; *[a-zA-Z]* *{' | tr -d ';{ '); do
+                sed -i "/^$key[[:space:]]/d" system/sphSchemes
+            done
+            printf '%s\n' "$schemes" >> system/sphSchemes
+        fi
+        "$bin/blockParticles" > log.blockParticles
+        start=$(date +%s.%N)
+        "$bin/sphWaveFoam" > log.sphWaveFoam 2>&1 || echo "  $name: sphWaveFoam failed (see $case/log.sphWaveFoam)"
+        end=$(date +%s.%N)
+        "$bin/waveEnergy" -noPlots > log.waveEnergy 2>&1 || echo "  $name: waveEnergy failed"
+        table=$(ls -d postProcessing/waveEnergy/*/table1.csv 2>/dev/null | tail -n 1 || true)
+        val() { [ -n "$table" ] && awk -F, -v q="$1" '$1 ~ q { print $4; exit }' "$table" || echo ""; }
+        decay=$(ls -d postProcessing/waveEnergy/*/decay.csv 2>/dev/null | tail -n 1 || true)
+        dec=$([ -n "$decay" ] && awk -F, 'NR > 1 { last = $NF } END { print last }' "$decay" || echo "")
+        n=$(awk '/^Particles/ { print $2; exit }' log.sphWaveFoam)
+        steps=$(awk '/^End:/ { print $2 }' log.sphWaveFoam)
+        wall=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }')
+        rate=$(awk -v n="$n" -v s="$steps" -v w="$wall" 'BEGIN { if (w > 0) printf "%.4g", n * s / w }')
+        echo "$name,$res,$n,$steps,$wall,$rate,$(val '^frequency'),$(val '^wave height'),$(val '^energy'),$dec" >> "$csv"
+        echo "$name: $(tail -n 1 "$csv")"
+    )
+done
+/usr/bin/python3 "$here/plotSpeedError.py" "$csv" "$out"
