@@ -7,8 +7,10 @@
 //   L_i = [ - sum_j V_j r_ij (x) grad_i W_ij ]^-1,   V_j = 1 / sum_k W_jk,
 // so that the gradient of a linear field is exact. The bracket is symmetric (radial
 // kernel), so L is stored as (Lxx, Lxz, Lzz). Where it is ill-conditioned (det below
-// minDeterminant; about 1 for a full support) or the particle is on the free surface,
-// L falls back to the identity.
+// minDeterminant; about 1 for a full support) or the support is truncated
+// (N_i < fullSupportFraction * max_k N_k; 0.65, the free-surface rule, by default),
+// L falls back to the identity:
+//   kernelGradientCorrection { type bonetLok; minDeterminant 0.1; fullSupportFraction 0.65; }
 // none: grad~ = grad, and the L arrays are never built nor read.
 
 #include <vector>

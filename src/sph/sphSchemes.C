@@ -13,7 +13,11 @@ std::string modelType(const Dictionary& d, const std::string& key, const std::ve
     if (!d.found(key)) return deflt;
     if (!d.isDict(key))
         d.error(key, "expected a sub-dictionary: " + key + " { type " + valid.front() + "; }");
-    return d.subDict(key).getWord("type", valid);
+    const Dictionary& sub = d.subDict(key);
+    const std::string type = sub.getWord("type", valid);
+    // A model switched off keeps its options in the file without complaint.
+    if (type == "none") sub.checkKeys(sub.keys());
+    return type;
 }
 
 } // namespace

@@ -135,9 +135,19 @@ void SphSolver::searchNeighbours()
 void SphSolver::updatePressure()
 {
     const bool dynamicWalls = schemes_.wallTreatment == WallTreatment::dynamic;
+    const double rho0 = props_.rho0;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < P_.size(); ++i)
-        if (dynamicWalls || P_.type[i] == fluidType) P_.p[i] = eos_.pressure(P_.rho[i]);
+    {
+        if (P_.type[i] == fluidType) P_.p[i] = eos_.pressure(P_.rho[i]);
+        else if (dynamicWalls)
+        {
+            // A dynamic wall particle never pulls (as in DualSPHysics): below rho0 its
+            // negative pressure would suck fluid through the wall.
+            P_.rho[i] = std::max(P_.rho[i], rho0);
+            P_.p[i] = eos_.pressure(P_.rho[i]);
+        }
+    }
 }
 
 void SphSolver::updateMass()

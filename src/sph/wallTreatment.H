@@ -3,7 +3,8 @@
 //
 //   wallTreatment { type dynamic; }  (the paper, as Crespo et al. 2007's dynamic boundary
 //       particles): boundary density integrated by the continuity equation, pressure from
-//       the equation of state, the wall's own velocity in the viscous term (no-slip).
+//       the equation of state, the wall's own velocity in the viscous term (no-slip);
+//       the density is kept at or above rho0 (no suction through the wall, as DualSPHysics).
 //   wallTreatment { type adami; }    (Adami, Hu & Adams 2012, eqs. 22-28): from the fluid
 //       neighbours only,
 //         p_w = [ sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf ] / sum_f W_wf

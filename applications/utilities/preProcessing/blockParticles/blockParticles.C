@@ -128,6 +128,13 @@ int main(int argc, char** argv)
 
         const double minDistance = smallestDistance(particles.x, particles.z, dx);
 
+        if (minDistance < 0.5 * dx)
+        {
+            std::cerr << "blockParticles: particles closer than dx/2 (" << minDistance / dx
+                      << " dx): check overlapping regions\n";
+            std::cerr << "    Nothing was written.\n";
+            return 1;
+        }
         writeParticleTime(args.caseDir(), "0", 0.0, particles);
 
         // Summary.
@@ -148,12 +155,6 @@ int main(int argc, char** argv)
                   << "Spacing dx = " << dx << " m\n"
                   << "Extents x " << all.xmin << " .. " << all.xmax << " m, z " << all.zmin << " .. " << all.zmax << " m\n"
                   << "Smallest distance between particles " << minDistance << " m = " << minDistance / dx << " dx\n";
-        if (minDistance < 0.5 * dx)
-        {
-            std::cerr << "blockParticles: particles closer than dx/2 (" << minDistance / dx
-                      << " dx): check overlapping regions\n";
-            return 1;
-        }
         std::cout << "Wrote " << (args.caseDir() / "0" / "particles.vtp").string() << "\n"
                   << "ParaView: open " << pvdFile(args.caseDir()).string() << "\n"
                   << "End\n";

@@ -142,7 +142,10 @@ void layersAlongOutline(std::vector<Point> outline, int layers, bool rightSide, 
                     // Closest segment wins; on a tie (the outside of a joint) the earlier one.
                     if (dOther < dOwn - 1e-9 * dx || (o < s && dOther <= dOwn + 1e-9 * dx)) mine = false;
                 }
-                // Outside the first/last segment's ends, only the prolongation of the outline counts.
+                // An open outline ends square: nothing beyond its first and last points
+                // (a closed one keeps the filling of its joint).
+                const bool open = outline.front() != outline.back();
+                if (open && ((s == 0 && along < 0) || (s + 1 == segs.size() && along > g.length))) mine = false;
                 if (mine) out.push_back(p);
             }
     }
