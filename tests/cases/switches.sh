@@ -2,7 +2,7 @@
 # Every correction is a real switch: with it off, the particles after 30 steps differ
 # from the run with everything on (the paper preset).
 . "$(dirname "$0")/caseFunctions" "$1" "$2" switches
-"$SRC/tutorials/flapWaveTank/makeCase" 0.25 -resolution 10 -periods 1 -o "$WORK/base" > /dev/null
+"$SRC/tutorials/flapWaveTank/makeCase" 0.25 -resolution 10 -periods 1 -preset paper -o "$WORK/base" > /dev/null
 cd "$WORK/base"
 sed -i 's/^writeControl .*/writeControl    timeStep;/; s/^writeInterval .*/writeInterval   30;/; s/^endTime .*/endTime 0.012;/' system/controlDict
 blockParticles > log.blockParticles
