@@ -3,6 +3,7 @@
 #include <functional>
 #include <map>
 
+#include "surgeFront.H"
 #include "waveGauges.H"
 
 namespace swf {
@@ -16,6 +17,9 @@ using Factory = std::function<std::unique_ptr<FunctionObject>(const std::string&
 const std::map<std::string, Factory>& registry()
 {
     static const std::map<std::string, Factory> r{
+        {"surgeFront", [](const std::string& n, const Dictionary& d, const RunTime& t, const SphSolver& s) {
+             return std::make_unique<SurgeFront>(n, d, t, s);
+         }},
         {"waveGauges", [](const std::string& n, const Dictionary& d, const RunTime& t, const SphSolver& s) {
              return std::make_unique<WaveGauges>(n, d, t, s);
          }},
