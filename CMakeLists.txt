@@ -17,6 +17,8 @@ option(SWF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SWF_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+# sqrt without errno: the pair loops call it per pair and errno forbids vectorising it.
+add_compile_options(-fno-math-errno)
 if(SWF_NATIVE)
   add_compile_options(-march=native)
 endif()

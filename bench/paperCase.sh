@@ -5,23 +5,23 @@
 # correction and the predictor-corrector scheme, run for a number of steps after
 # a start-up. Prints one CSV line and a summary.
 #
-#   bench/paperCase.sh [-steps N] [-warmup N] [-threads T] [-resolution R] [-schemes "extra lines"]
+#   bench/paperCase.sh [-steps N] [-warmup N] [-threads T] [-resolution R] [-preset paper|default] [-schemes "extra lines"]
 #------------------------------------------------------------------------------
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"; root="$here/.."
-steps=200; warmup=20; threads="${OMP_NUM_THREADS:-$(nproc)}"; resolution=100; extra=""
+steps=200; warmup=20; threads="${OMP_NUM_THREADS:-$(nproc)}"; resolution=100; extra=""; preset=paper
 while [ $# -gt 0 ]; do
     case "$1" in
         -steps) steps="$2"; shift 2 ;; -warmup) warmup="$2"; shift 2 ;;
         -threads) threads="$2"; shift 2 ;; -resolution) resolution="$2"; shift 2 ;;
-        -schemes) extra="$2"; shift 2 ;;
+        -schemes) extra="$2"; shift 2 ;; -preset) preset="$2"; shift 2 ;;
         *) echo "unknown option $1" >&2; exit 1 ;;
     esac
 done
 bin="${SWF_BUILD_DIR:-$root/build}/bin"
 work="${SWF_BENCH_DIR:-/tmp/swfBench}/paper$resolution"
 rm -rf "$work"
-"$root/tutorials/flapWaveTank/makeCase" 0.25 -resolution "$resolution" -o "$work" > /dev/null
+"$root/tutorials/flapWaveTank/makeCase" 0.25 -resolution "$resolution" -preset "$preset" -o "$work" > /dev/null
 cd "$work"
 [ -z "$extra" ] || printf '%s\n' "$extra" >> system/sphSchemes
 # Step dt = 0.4 h / (c0 + c_d) = 0.4 * 1.33 * dx / (41 * lambda / T); no write inside.

@@ -29,21 +29,28 @@ std::uint32_t kernelSums(const Kernel& kernel, const NeighbourList& nl, const Pa
     const double* rho = P.rho.data();
     const double rTiny = 1e-12 * kernel.h;
     f.pairGradFactor.resize(nl.size() * std::size_t(nl.stride()));
-    double* pairF = f.pairGradFactor.data();
+    double* __restrict pairF = f.pairGradFactor.data();
     std::uint32_t nMax = 0;
 #pragma omp parallel for schedule(static) reduction(max : nMax)
     for (std::size_t i = 0; i < n; ++i)
     {
         double sumW = W0, sumRhoW = W0 * rho[i];
         std::uint32_t count = 1;
-        double* Fi = pairF + i * std::size_t(nl.stride());
-        for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp, ++Fi)
+        double* __restrict Fi = pairF + i * std::size_t(nl.stride());
+        const std::uint32_t* __restrict js = nl.begin(i);
+        const int count_i = int(nl.count(i));
+        const double xi = x[i], zi = z[i];
+        // An indexed loop over restrict pointers, so that the compiler vectorises it
+        // (sqrt, the kernel and its gradient factor are most of a step's arithmetic).
+#pragma omp simd reduction(+ : sumW, sumRhoW, count)
+        for (int k = 0; k < count_i; ++k)
         {
-            const std::uint32_t j = *jp;
-            const double ex = x[i] - x[j], ez = z[i] - z[j];
+            const std::uint32_t j = js[k];
+            const double ex = xi - x[j], ez = zi - z[j];
             const double r2 = ex * ex + ez * ez;
-            double w;
-            kernel.evaluate(std::sqrt(r2) + rTiny, w, *Fi);
+            double w, F;
+            kernel.evaluate(std::sqrt(r2) + rTiny, w, F);
+            Fi[k] = F;
             sumW += w;
             count += (r2 < support2);
             if constexpr (Filter::enabled) sumRhoW += w * rho[j];
