@@ -63,8 +63,11 @@ inline void writeTankFiles(const fs::path& dir, double depth, double height, dou
     writeText(dir / "constant" / "g",
               "FoamFile { version 2.0; format ascii; class uniformDimensionedVectorField; object g; }\n"
               "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 -9.81);\n");
-    fs::copy_file(fs::path(SWF_SOURCE_DIR) / "tutorials" / "flapWaveTank" / "template" / "system" / "sphSchemes",
-                  dir / "system" / "sphSchemes", fs::copy_options::overwrite_existing);
+    // The tutorial's template, with its preset placeholder filled as makeCase does.
+    std::ifstream in(fs::path(SWF_SOURCE_DIR) / "tutorials" / "flapWaveTank" / "template" / "system" / "sphSchemes");
+    std::string schemes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (std::size_t at; (at = schemes.find("@PRESET@")) != std::string::npos;) schemes.replace(at, 8, "default");
+    writeText(dir / "system" / "sphSchemes", schemes);
 }
 
 // A waveGauges-format table: header, then rows of eta(g, t).
