@@ -62,12 +62,15 @@ for spec in "${runs[@]}"; do
         table=$(ls -d postProcessing/waveEnergy/*/table1.csv 2>/dev/null | tail -n 1 || true)
         val() { [ -n "$table" ] && awk -F, -v q="$1" '$1 ~ q { print $4; exit }' "$table" || echo ""; }
         decay=$(ls -d postProcessing/waveEnergy/*/decay.csv 2>/dev/null | tail -n 1 || true)
-        dec=$([ -n "$decay" ] && awk -F, 'NR > 1 { last = $NF } END { print last }' "$decay" || echo "")
+        dec=$([ -n "$decay" ] && awk -F, 'NR > 1 { last = $4 } END { print last }' "$decay" || echo "")
         n=$(awk '/^Particles/ { print $2; exit }' log.sphWaveFoam)
         steps=$(awk '/^End:/ { print $2 }' log.sphWaveFoam)
         wall=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }')
         rate=$(awk -v n="$n" -v s="$steps" -v w="$wall" 'BEGIN { if (w > 0) printf "%.4g", n * s / w }')
-        echo "$name,$res,$n,$steps,$wall,$rate,$(val '^frequency'),$(val '^wave height'),$(val '^energy'),$dec" >> "$csv"
+        hErr=$(val '^waveHeight_m')
+        # Energy error of rho g H^2/8 with the measured H against the target: (1 + e)^2 - 1.
+        eErr=$([ -n "$hErr" ] && awk -v e="$hErr" 'BEGIN { printf "%.4g", 100 * ((1 + e / 100)^2 - 1) }' || echo "")
+        echo "$name,$res,$n,$steps,$wall,$rate,$(val '^frequency_Hz'),$hErr,$eErr,$dec" >> "$csv"
         echo "$name: $(tail -n 1 "$csv")"
     )
 done
