@@ -1247,4 +1247,10 @@ void Dictionary::writeFile(const std::filesystem::path& file, const std::string&
     }
 }
 
+Dictionary Dictionary::readRequired(const std::filesystem::path& file, const std::string& what)
+{
+    if (!std::filesystem::exists(file)) fatal("cannot find " + file.string() + " (" + what + ")");
+    return read(file);
+}
+
 } // namespace swf

@@ -81,6 +81,8 @@ public:
     // Parse a file (the FoamFile header is read and kept apart from the entries).
     // Throws FatalError naming the file if it is missing or malformed.
     static Dictionary read(const std::filesystem::path& file);
+    // As read, but a missing file is "cannot find FILE (what it holds)".
+    static Dictionary readRequired(const std::filesystem::path& file, const std::string& what);
     // Parse text; `sourceName` is used in messages and `includeDir` resolves #include.
     static Dictionary parse(const std::string& text, const std::string& sourceName,
                             const std::filesystem::path& includeDir = ".");

@@ -7,36 +7,26 @@
 
 namespace swf {
 
-namespace {
-
-Dictionary readRequired(const std::filesystem::path& file, const std::string& what)
-{
-    if (!std::filesystem::exists(file)) fatal("cannot find " + file.string() + " (" + what + ")");
-    return Dictionary::read(file);
-}
-
-} // namespace
-
 SphCase::SphCase(const std::filesystem::path& dir) : caseDir(dir)
 {
-    controlDict = readRequired(caseDir / "system" / "controlDict", "the run control");
+    controlDict = Dictionary::readRequired(caseDir / "system" / "controlDict", "the run control");
     runTime = std::make_unique<RunTime>(caseDir, controlDict);
 
-    const Dictionary transport = readRequired(caseDir / "constant" / "transportProperties", "rho0 and nu");
+    const Dictionary transport = Dictionary::readRequired(caseDir / "constant" / "transportProperties", "rho0 and nu");
     properties.rho0 = transport.get<double>("rho0");
     properties.nu = transport.get<double>("nu");
     if (!(properties.rho0 > 0)) transport.error("rho0", "must be positive");
     if (!(properties.nu >= 0)) transport.error("nu", "must not be negative");
     transport.checkNoUnknownKeys();
 
-    const Dictionary g = readRequired(caseDir / "constant" / "g", "gravity");
+    const Dictionary g = Dictionary::readRequired(caseDir / "constant" / "g", "gravity");
     const auto gv = g.get<std::array<double, 3>>("value");
     properties.gx = gv[0];
     properties.gz = gv[2];
     if (gv[1] != 0) g.error("value", "the tank is 2-D in the x-z plane: gravity's y component must be 0");
     g.checkKeys({"dimensions"});
 
-    schemes = SphSchemes::read(readRequired(caseDir / "system" / "sphSchemes", "the method's choices"));
+    schemes = SphSchemes::read(Dictionary::readRequired(caseDir / "system" / "sphSchemes", "the method's choices"));
 
     const auto wavePath = caseDir / "constant" / "waveProperties";
     if (std::filesystem::exists(wavePath)) waveProperties_ = std::make_unique<Dictionary>(Dictionary::read(wavePath));

@@ -7,27 +7,19 @@
 
 namespace swf {
 
-namespace {
-Dictionary readRequired(const std::filesystem::path& file, const std::string& what)
-{
-    if (!std::filesystem::exists(file)) fatal("cannot find " + file.string() + " (" + what + ")");
-    return Dictionary::read(file);
-}
-} // namespace
-
 WaveTank readWaveTank(const std::filesystem::path& caseDir)
 {
     WaveTank w;
-    const Dictionary transport = readRequired(caseDir / "constant" / "transportProperties", "rho0");
+    const Dictionary transport = Dictionary::readRequired(caseDir / "constant" / "transportProperties", "rho0");
     w.rho = transport.get<double>("rho0");
     if (!(w.rho > 0)) transport.error("rho0", "must be positive");
 
-    const Dictionary gd = readRequired(caseDir / "constant" / "g", "gravity");
+    const Dictionary gd = Dictionary::readRequired(caseDir / "constant" / "g", "gravity");
     const auto gv = gd.get<std::array<double, 3>>("value");
     w.g = std::sqrt(gv[0] * gv[0] + gv[1] * gv[1] + gv[2] * gv[2]);
     if (!(w.g > 0)) gd.error("value", "gravity must not be zero");
 
-    const Dictionary wp = readRequired(caseDir / "constant" / "waveProperties", "the wavemaker: depth, height, period");
+    const Dictionary wp = Dictionary::readRequired(caseDir / "constant" / "waveProperties", "the wavemaker: depth, height, period");
     if (!wp.isDict("wavemaker")) fatal((caseDir / "constant" / "waveProperties").string() + ": no wavemaker { } dictionary");
     const Dictionary& d = wp.subDict("wavemaker");
     w.depth = d.get<double>("waterDepth");
