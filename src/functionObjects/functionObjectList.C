@@ -4,6 +4,7 @@
 #include <map>
 
 #include "surgeFront.H"
+#include "waveBreaking.H"
 #include "waveGauges.H"
 
 namespace swf {
@@ -19,6 +20,9 @@ const std::map<std::string, Factory>& registry()
     static const std::map<std::string, Factory> r{
         {"surgeFront", [](const std::string& n, const Dictionary& d, const RunTime& t, const SphSolver& s) {
              return std::make_unique<SurgeFront>(n, d, t, s);
+         }},
+        {"waveBreaking", [](const std::string& n, const Dictionary& d, const RunTime& t, const SphSolver& s) {
+             return std::make_unique<WaveBreaking>(n, d, t, s);
          }},
         {"waveGauges", [](const std::string& n, const Dictionary& d, const RunTime& t, const SphSolver& s) {
              return std::make_unique<WaveGauges>(n, d, t, s);

@@ -1,0 +1,111 @@
+#include "waveBreaking.H"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+
+namespace swf {
+
+namespace {
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf = std::numeric_limits<double>::infinity();
+} // namespace
+
+WaveBreaking::Crest WaveBreaking::fastestCrestParticle(const ParticleSet& P, double celerity, double xMin,
+                                                       double xMax, double zMin)
+{
+    Crest c{nan, nan};
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.isFluid(i) && P.z[i] > zMin && P.x[i] >= xMin && P.x[i] <= xMax)
+        {
+            const double uc = P.u[i] / celerity;
+            if (!(uc <= c.uByC)) c = {uc, P.x[i]};   // NaN c.uByC: the first candidate
+        }
+    return c;
+}
+
+WaveBreaking::WaveBreaking(const std::string& name, const Dictionary& d, const RunTime& runTime,
+                           const SphSolver& solver)
+    : FunctionObject(name, runTime),
+      sampleInterval_(d.getOrDefault<double>("sampleInterval", 0.0)),
+      celerity_(d.getOrDefault<double>("celerity", solver.properties().waveCelerity)),
+      xMin_(d.getOrDefault<double>("xMin", -inf))
+{
+    const ParticleSet& P = solver.particles();
+    if (d.found("xMax"))
+        xMax_ = d.get<double>("xMax");
+    else
+    {
+        // The end of the flat bottom: the lowest row of fluid particles at the start.
+        double zLow = inf;
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (P.isFluid(i)) zLow = std::min(zLow, P.z[i]);
+        if (!std::isfinite(zLow)) fatal("waveBreaking " + name + ": the case has no fluid particle");
+        xMax_ = -inf;
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (P.isFluid(i) && P.z[i] < zLow + 0.5 * P.dx) xMax_ = std::max(xMax_, P.x[i]);
+    }
+    zMin_ = d.getOrDefault<double>("stillWaterLevel", solver.properties().stillWaterLevel)
+            + d.getOrDefault<double>("crestHeight", 0.0);
+    if (!(celerity_ > 0))
+        d.error("celerity", "the phase speed is not known: constant/waveProperties has no wavemaker; give "
+                            "celerity <c [m/s]>;");
+    if (sampleInterval_ < 0) d.error("sampleInterval", "must not be negative");
+    if (!(xMax_ > xMin_)) d.error("xMax", "must be larger than xMin");
+    d.checkKeys({"type"});
+
+    std::filesystem::create_directories(outputDir());
+    out_.open(outputDir() / "waveBreaking.dat");
+    if (!out_) fatal("waveBreaking " + name + ": cannot write " + (outputDir() / "waveBreaking.dat").string());
+    out_ << "# Kinematic breaking criterion u > c: largest u/c of the fluid particles with " << xMin_
+         << " <= x <= " << xMax_ << " m and z > " << zMin_ << " m, c = " << celerity_ << " m/s\n";
+    out_ << "# Time  maxUByC  x\n";
+    nextSample_ = runTime.value();
+    write(solver, runTime.value());
+}
+
+void WaveBreaking::write(const SphSolver& solver, double t)
+{
+    const Crest c = fastestCrestParticle(solver.particles(), celerity_, xMin_, xMax_, zMin_);
+    out_ << std::setprecision(8) << t << ' ' << std::setprecision(6) << c.uByC << ' ' << std::setprecision(6) << c.x
+         << '\n' << std::flush;
+    ++samples_;
+    if (std::isfinite(c.uByC) && !(c.uByC <= ucMax_)) { ucMax_ = c.uByC; tMax_ = t; xAtMax_ = c.x; }
+    if (c.uByC > 1)
+    {
+        ++samplesBroken_;
+        if (!broke_)
+        {
+            broke_ = true;
+            tFirst_ = t; xFirst_ = c.x; ucFirst_ = c.uByC;
+            std::cout << "waveBreaking: waves broke at t = " << t << " s, x = " << c.x << " m (u/c = " << c.uByC
+                      << ")" << std::endl;
+        }
+    }
+    if (sampleInterval_ > 0)
+        while (nextSample_ <= t + 1e-12) nextSample_ += sampleInterval_;
+    else
+        nextSample_ = t;
+}
+
+void WaveBreaking::execute(const SphSolver& solver, const RunTime& runTime)
+{
+    const double t = runTime.value();
+    if (t < nextSample_ - 1e-12) return;
+    write(solver, t);
+}
+
+void WaveBreaking::end()
+{
+    std::cout << "\nwaveBreaking: ";
+    if (broke_)
+        std::cout << "the waves broke (u > c): first at t = " << tFirst_ << " s, x = " << xFirst_ << " m (u/c = "
+                  << ucFirst_ << "); u > c in " << samplesBroken_ << " of " << samples_ << " samples";
+    else
+        std::cout << "the waves did not break: u/c stayed below 1 in " << samples_ << " samples";
+    std::cout << "; largest u/c = " << ucMax_ << " at t = " << tMax_ << " s, x = " << xAtMax_ << " m (c = "
+              << celerity_ << " m/s, " << xMin_ << " <= x <= " << xMax_ << " m)\n";
+}
+
+} // namespace swf
