@@ -27,8 +27,8 @@ import os
 import sys
 
 import numpy as np
-import vtk
-from vtk.util.numpy_support import vtk_to_numpy as v2n
+
+from readParticles import read as readTime, times as timeNames
 
 case, expDir, endTime, rc = sys.argv[1], sys.argv[2], float(sys.argv[3]), int(sys.argv[4])
 L, g = 0.146, 9.81
@@ -49,19 +49,10 @@ mm = [np.array([[float(r[1]), float(r[2])] for r in mmRows if r[0] == s]) for s 
 
 
 def read(t):
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(f"{case}/{t}/particles.vtp")
-    r.Update()
-    o = r.GetOutput()
-    if o.GetNumberOfPoints() == 0:
-        sys.exit(f"FAIL: no particles in {case}/{t}")
-    pd = o.GetPointData()
-    a = {n: v2n(pd.GetArray(n)) for n in ("velocity", "rho", "mass", "type")}
-    a["x"] = v2n(o.GetPoints().GetData())
-    return a
+    return readTime(case, t)
 
 
-times = sorted((d for d in os.listdir(case) if os.path.isfile(f"{case}/{d}/particles.vtp")), key=float)
+times = timeNames(case)
 
 # (c) the run itself
 if rc != 0:

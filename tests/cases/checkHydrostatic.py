@@ -1,32 +1,20 @@
 """Check a hydrostatic tank time against still-water physics (see hydrostaticTank.sh)."""
 import sys
 import numpy as np
-import vtk
-from vtk.util.numpy_support import vtk_to_numpy as v2n
+from readParticles import bottomPressure, read as readTime
 
 case, first, time, depth = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
 g, rho0 = 9.81, 1000.0
 
 
 def read(t):
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(f"{case}/{t}/particles.vtp")
-    r.Update()
-    o = r.GetOutput()
-    if o.GetNumberOfPoints() == 0:
-        sys.exit(f"FAIL: no particles in {case}/{t}")
-    pd = o.GetPointData()
-    a = {n: v2n(pd.GetArray(n)) for n in ("velocity", "p", "mass", "type")}
-    a["x"] = v2n(o.GetPoints().GetData())
-    a["dx"] = v2n(o.GetFieldData().GetArray("dx"))[0]
-    return a
+    return readTime(case, t)
 
 
 # Masses are set by the solver at its start (rho dx^2): compare the first written time with the last.
 start, end = read(first), read(time)
 fluid = end["type"] == 0
 x, z = end["x"][fluid, 0], end["x"][fluid, 2]
-dx = end["dx"]
 speed = np.hypot(end["velocity"][fluid, 0], end["velocity"][fluid, 2])
 errors = []
 
@@ -36,9 +24,7 @@ if vmax > vlimit:
     errors.append("fluid is not at rest")
 
 # Bottom row, away from the side walls' corners (3 dx).
-bottom = (z < dx) & (x > 3 * dx) & (x < x.max() - 3 * dx)
-p_sph = end["p"][fluid][bottom].mean()
-p_theory = (rho0 * g * (depth - z[bottom])).mean()
+p_sph, p_theory = bottomPressure(end, depth, rho0, g)
 print(f"bottom pressure {p_sph:.1f} Pa, theory {p_theory:.1f} Pa ({100 * (p_sph / p_theory - 1):+.2f} %)")
 if abs(p_sph / p_theory - 1) > 0.02:
     errors.append("bottom pressure off by more than 2 %")
