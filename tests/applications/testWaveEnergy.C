@@ -272,6 +272,26 @@ TEST(WaveEnergyApp, rampedSineRecoversFrequencyAndAmplitude)
     EXPECT_TRUE(fs::exists(out / "decay.csv"));
 }
 
+// The measured steepness against Miche's limit (0.142 tanh kd = 0.142 here, H_max = 0.0355 m)
+// is one plain line under Table 1: below it for H = 0.0242 m, above it for H = 0.04 m.
+TEST(WaveEnergyApp, micheVerdictSaysPlainlyWhetherTheMeasuredWavesAreTooSteep)
+{
+    const WaveTank& w = tank();
+    for (const double a : {0.0121, 0.02})
+    {
+        const fs::path dir = tableCase(a < 0.015 ? "micheBelow" : "micheAbove", {2 * lambda}, 18,
+                                       [&](std::size_t, double t) {
+            return a * ramp(t - 4 * w.period, w.period) * (t > 4 * w.period) * std::cos(2 * M_PI * w.frequency * t);
+        });
+        const RunResult r = runApp("waveEnergy", caseArg(dir), dir);
+        ASSERT_EQ(r.status, 0) << r.out << r.err;
+        const std::string verdict = a < 0.015 ? "of the Miche limit 0.142: below the limit (not breaking by steepness)"
+                                              : "of the Miche limit 0.142: ABOVE the limit, the measured waves are too steep";
+        EXPECT_NE(r.out.find("\nMiche: measured H/lambda = "), std::string::npos) << r.out;
+        EXPECT_NE(r.out.find(verdict), std::string::npos) << r.out;
+    }
+}
+
 TEST(WaveEnergyApp, harmonicsAndNoise)
 {
     const WaveTank& w = tank();

@@ -254,6 +254,16 @@ int main(int argc, char** argv)
         fs::create_directories(outDir);
         std::cout << "\nTable 1 (gauge " << primary + 1 << " at x = " << xg << " m, " << r.t0 << " .. " << r.t1 << " s)\n\n";
         writeTable1Markdown(std::cout, rows);
+        {
+            // The verdict on steepness in one line under the table, where a reader looks.
+            const WaveRegime m = classifyWave(r.measuredHeight(), tank.wavelength, tank.depth);
+            std::ostringstream os;
+            os << std::setprecision(3) << "\nMiche: measured H/lambda = " << m.steepness << " is "
+               << percent(m.micheFraction) << " of the Miche limit " << m.micheLimit << ": "
+               << (m.micheFraction >= 1 ? "ABOVE the limit, the measured waves are too steep to be stable (breaking)"
+                                        : "below the limit (not breaking by steepness)");
+            std::cout << os.str() << "\n";
+        }
         writeAtomically(outDir / "table1.md", [&](std::ostream& os) {
             os << "# waveEnergy: " << fs::weakly_canonical(fs::absolute(caseDir)).string() << "\n\n"
                << "Table " << table.source << ", gauge " << primary + 1 << " at x = " << xg << " m, window " << r.t0 << " .. "
