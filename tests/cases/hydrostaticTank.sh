@@ -1,10 +1,12 @@
 #!/bin/bash
-# Still water stays still: the hydrostatic tank for 2 s with the default scheme.
+# Still water stays still: the hydrostatic tank for 2 s (the tutorial runs 20 s) with its scheme.
 # Bottom pressure within 2 % of rho g (d - z), largest speed below 1 % of sqrt(g d),
 # no particle through a wall, fluid mass conserved exactly (constant mass).
 . "$(dirname "$0")/caseFunctions" "$1" "$2" hydrostaticTank
 cp -r "$SRC/tutorials/hydrostaticTank/"{system,constant} "$WORK/"
 cd "$WORK"
+setEntry system/controlDict endTime 2
+setEntry system/controlDict writeInterval 0.5
 blockParticles > log.blockParticles
 sphWaveFoam > log.sphWaveFoam 2>&1 || { tail log.sphWaveFoam; fail "sphWaveFoam"; }
 "$PY" "$SRC/tests/cases/checkHydrostatic.py" . 0.5 2 0.5
