@@ -7,3 +7,9 @@ foreach(t ${caseTests})
   set_tests_properties(case_${t} PROPERTIES TIMEOUT 900 LABELS case)
 endforeach()
 
+
+# The long run's wave-height history script on synthetic tables of known height and decay.
+add_test(NAME longRun_waveHeightHistory
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/checkWaveHeightHistory.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/tests/cases/longRunHistory)
+set_tests_properties(longRun_waveHeightHistory PROPERTIES TIMEOUT 120 LABELS case)
