@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <sstream>
 
 namespace swf {
 
@@ -79,8 +80,10 @@ void WaveBreaking::write(const SphSolver& solver, double t)
         {
             broke_ = true;
             tFirst_ = t; xFirst_ = c.x; ucFirst_ = c.uByC;
-            std::cout << "waveBreaking: waves broke at t = " << t << " s, x = " << c.x << " m (u/c = " << c.uByC
-                      << ")" << std::endl;
+            std::ostringstream os;    // its own precision: the solver's log sets std::cout's
+            os << std::setprecision(6) << "waveBreaking: waves broke at t = " << t << " s, x = " << c.x
+               << " m (u/c = " << std::setprecision(3) << c.uByC << ")";
+            std::cout << os.str() << std::endl;
         }
     }
     if (sampleInterval_ > 0)
@@ -98,14 +101,17 @@ void WaveBreaking::execute(const SphSolver& solver, const RunTime& runTime)
 
 void WaveBreaking::end()
 {
-    std::cout << "\nwaveBreaking: ";
+    std::ostringstream os;
+    os << std::setprecision(6) << "\nwaveBreaking: ";
     if (broke_)
-        std::cout << "the waves broke (u > c): first at t = " << tFirst_ << " s, x = " << xFirst_ << " m (u/c = "
-                  << ucFirst_ << "); u > c in " << samplesBroken_ << " of " << samples_ << " samples";
+        os << "the waves broke (u > c): first at t = " << tFirst_ << " s, x = " << xFirst_ << " m (u/c = "
+           << std::setprecision(3) << ucFirst_ << std::setprecision(6) << "); u > c in " << samplesBroken_ << " of "
+           << samples_ << " samples";
     else
-        std::cout << "the waves did not break: u/c stayed below 1 in " << samples_ << " samples";
-    std::cout << "; largest u/c = " << ucMax_ << " at t = " << tMax_ << " s, x = " << xAtMax_ << " m (c = "
-              << celerity_ << " m/s, " << xMin_ << " <= x <= " << xMax_ << " m)\n";
+        os << "the waves did not break: u/c stayed below 1 in " << samples_ << " samples";
+    os << "; largest u/c = " << std::setprecision(3) << ucMax_ << std::setprecision(6) << " at t = " << tMax_
+       << " s, x = " << xAtMax_ << " m (c = " << celerity_ << " m/s, " << xMin_ << " <= x <= " << xMax_ << " m)";
+    std::cout << os.str() << "\n";
 }
 
 } // namespace swf

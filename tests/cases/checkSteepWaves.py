@@ -1,6 +1,8 @@
 """Check a short steep-wave run (see steepWaves.sh).
 
-    checkSteepWaves.py CASE ALLRUN_EXIT_CODE ALLRUN_LOG
+    checkSteepWaves.py CASE ALLRUN_EXIT_CODE ALLRUN_LOG [broke]
+
+ALLRUN_LOG '-': no Allrun (sphWaveFoam run by hand); 'broke': the waves must have broken.
 
 The tank is makeCase's in units of lambda: flat bottom z = 0 to x = 5, beach 1:2.5 from
 (5, 0) to (8, 1.2), the flap hinged at (0, 0) with its wet face on x = 0 at rest.
@@ -33,6 +35,7 @@ import numpy as np
 from readParticles import read, times
 
 case, rc, allrunLog = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+mustBreak = len(sys.argv) > 4 and sys.argv[4] == "broke"
 errors = []
 sys.stdout.reconfigure(line_buffering=True)
 
@@ -114,7 +117,7 @@ if not (np.isfinite(ucMax) and ucMax > 0):
 
 first = re.search(r"^waveBreaking: waves broke at t = ([0-9.eE+-]+) s", log, re.M)
 summary = re.search(r"^waveBreaking: the waves (broke|did not break)", log, re.M)
-allrun = open(allrunLog).read()
+allrun = open(allrunLog).read() if allrunLog != "-" else None
 broke = bool(fin.any() and ucMax > 1)
 if broke:
     t1 = tt[fin][np.nonzero(uc[fin] > 1)[0][0]]
@@ -124,8 +127,10 @@ elif first:
     errors.append(f"(c) the log says '{first.group(0)}' but u/c <= 1 in the whole table")
 if not summary or (summary.group(1) == "broke") != broke:
     errors.append("(c) the end-of-run summary of waveBreaking is missing or disagrees with the table")
-if ("Broke: yes" in allrun) != broke or ("Broke: no" in allrun) == broke:
+if allrun is not None and (("Broke: yes" in allrun) != broke or ("Broke: no" in allrun) == broke):
     errors.append("(c) Allrun's 'Broke:' line disagrees with the table")
+if mustBreak and not broke:
+    errors.append("(c) the waves must have broken (u/c > 1) but did not")
 print(f"breaking: {'yes' if broke else 'no'}; log: {first.group(0) if first else 'no breaking line'}")
 
 if errors:
