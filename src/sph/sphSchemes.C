@@ -29,8 +29,8 @@ SphSchemes SphSchemes::read(const Dictionary& d)
     const bool paper = s.preset == "paper";
     if (paper) s.massRule = MassRule::numberDensity;
 
-    s.kernelName = d.getWordOrDefault("kernel", {"quintic", "wendlandC2"}, "quintic");
-    s.smoothingLengthRatio = d.getOrDefault<double>("smoothingLengthRatio", 1.33);
+    s.kernelName = d.getWordOrDefault("kernel", {"quintic", "wendlandC2"}, paper ? "quintic" : "wendlandC2");
+    s.smoothingLengthRatio = d.getOrDefault<double>("smoothingLengthRatio", paper ? 1.33 : 2.0);
     if (!(s.smoothingLengthRatio >= 0.8 && s.smoothingLengthRatio <= 3))
         d.error("smoothingLengthRatio", "h/dx must be between 0.8 and 3");
 
@@ -68,15 +68,15 @@ SphSchemes SphSchemes::read(const Dictionary& d)
     }
 
     // Density filter.
-    if (modelType(d, "densityFilter", {"shepard", "none"}, "shepard") == "none")
+    if (modelType(d, "densityFilter", {"shepard", "none"}, paper ? "shepard" : "none") == "none")
         s.densityFilter = NoDensityFilter{};
     if (d.found("densityFilter")) d.subDict("densityFilter").checkNoUnknownKeys();
 
     // Density diffusion (not in the paper).
-    if (modelType(d, "densityDiffusion", {"none", "fourtakas"}, "none") == "fourtakas")
+    if (modelType(d, "densityDiffusion", {"none", "fourtakas"}, paper ? "none" : "fourtakas") == "fourtakas")
     {
         FourtakasDensityDiffusion dd;
-        const Dictionary& sd = d.subDict("densityDiffusion");
+        const Dictionary& sd = d.subDictOrEmpty("densityDiffusion");
         dd.delta = sd.getOrDefault<double>("delta", 0.1);
         if (!(dd.delta > 0 && dd.delta <= 1)) sd.error("delta", "must be in (0, 1]; 0.1 is usual");
         s.densityDiffusion = dd;
@@ -99,7 +99,7 @@ SphSchemes SphSchemes::read(const Dictionary& d)
 
     // Free-surface velocity correction.
     s.freeSurfaceCorrection.enabled =
-        modelType(d, "freeSurfaceVelocityCorrection", {"ozbulut", "none"}, "ozbulut") != "none";
+        modelType(d, "freeSurfaceVelocityCorrection", {"ozbulut", "none"}, paper ? "ozbulut" : "none") != "none";
     if (d.found("freeSurfaceVelocityCorrection"))
     {
         const Dictionary& sd = d.subDict("freeSurfaceVelocityCorrection");

@@ -22,10 +22,15 @@
 // Presets: `paper` is every choice of the paper (numberDensity mass, bonetLok, laminar,
 // shepard, neighbourCount 0.65, ozbulut 0.075 dxInMetres, xu 0.04, dynamic walls,
 // 40 x celerity, CFL 0.4 with c0 + celerity). `default` is what the hydrostatic and
-// wave tests showed to be stable at the least cost: the paper's choices with constant
-// mass (which conserves mass), and without the gradient correction and the shifting,
-// whose truncated supports below the free surface grow spurious velocities in still
-// water (README, "Stability"). Any entry overrides its preset; an absent entry takes
+// wave tests showed to be stable and the most accurate at the least cost (README,
+// "Stability" and "Speed against error"): the Wendland C2 kernel with h = 2 dx (the same
+// support, 4 dx, as the paper's quintic with h = 1.33 dx, a 1.5 times larger time step, and
+// higher waves), constant mass (it conserves mass), Fourtakas
+// density diffusion in place of the Shepard filter (the filter leaves a density noise of
+// several per cent that damps the waves), no free-surface velocity correction (it damps
+// the waves along the tank: 43 % of the height lost over 3 wavelengths at lambda/25), and
+// no gradient correction or shifting (their truncated supports below the free surface
+// grow spurious velocities in still water). Any entry overrides its preset; an absent entry takes
 // the preset's choice; `type none` builds nothing.
 
 #include <string>

@@ -52,6 +52,15 @@ TEST(SphSchemes, presets)
     EXPECT_EQ(deflt.preset, "default");
     EXPECT_EQ(deflt.massRule, MassRule::constant);
     EXPECT_EQ(read("preset default;\n").massRule, MassRule::constant);
+    // The default's choices (README, "Speed against error"): diffusion, not the filter.
+    EXPECT_TRUE(std::holds_alternative<NoDensityFilter>(deflt.densityFilter));
+    EXPECT_TRUE(std::holds_alternative<FourtakasDensityDiffusion>(deflt.densityDiffusion));
+    EXPECT_FALSE(deflt.freeSurfaceCorrection.enabled);
+    EXPECT_EQ(deflt.kernelName, "wendlandC2");
+    EXPECT_DOUBLE_EQ(deflt.smoothingLengthRatio, 2.0);
+    EXPECT_FALSE(deflt.shifting.enabled);
+    EXPECT_TRUE(std::holds_alternative<NoKernelGradientCorrection>(deflt.gradientCorrection));
+    EXPECT_TRUE(std::holds_alternative<NoDensityDiffusion>(paper.densityDiffusion));
 
     // An entry overrides its preset.
     EXPECT_EQ(read("preset paper;\nmassRule constant;\n").massRule, MassRule::constant);
