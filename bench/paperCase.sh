@@ -1,9 +1,10 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
 # The paper's reference case for timing: the flap tank at dx = lambda/100
-# (66,323 particles, the paper's 66,690 within 0.6 %), the paper preset with every
+# (66,284 particles, the paper's 66,690 within 0.6 %), the paper preset with every
 # correction and the predictor-corrector scheme, run for a number of steps after
-# a start-up. Prints one CSV line and a summary.
+# a start-up. Prints one CSV line (speed, pairs, peak memory) and the time per phase.
+# -resolution 400 gives about 1.06 million particles (cost and memory scaling).
 #
 #   bench/paperCase.sh [-steps N] [-warmup N] [-threads T] [-resolution R] [-preset paper|default] [-schemes "extra lines"]
 #------------------------------------------------------------------------------
@@ -24,8 +25,12 @@ rm -rf "$work"
 "$root/tutorials/flapWaveTank/makeCase" 0.25 -resolution "$resolution" -preset "$preset" -o "$work" > /dev/null
 cd "$work"
 [ -z "$extra" ] || printf '%s\n' "$extra" >> system/sphSchemes
-# Step dt = 0.4 h / (c0 + c_d) = 0.4 * 1.33 * dx / (41 * lambda / T); no write inside.
-dt=$(awk -v r="$resolution" 'BEGIN { print 0.4 * 1.33 * 0.25 / r / (41 * 0.25 / 0.400154) }')
+# Step dt = 0.4 h / (c0 + c_d) = 0.4 * (h/dx) * dx / (41 * lambda / T); no write inside.
+# h/dx: the preset's (paper 1.33, default 2), or the one given in -schemes.
+ratio=$([ "$preset" = paper ] && echo 1.33 || echo 2)
+given=$(printf '%s\n' "$extra" | sed -n 's/.*smoothingLengthRatio[[:space:]]*\([0-9.]*\).*/\1/p')
+[ -z "$given" ] || ratio=$given
+dt=$(awk -v r="$resolution" -v q="$ratio" 'BEGIN { print 0.4 * q * 0.25 / r / (41 * 0.25 / 0.400154) }')
 sed -i "s/^endTime .*/endTime $(awk -v d="$dt" -v n="$steps" -v w="$warmup" 'BEGIN { print d * (n + w) * 0.99999 }');/; s/^writeInterval .*/writeInterval 100;/; /^functions/,\$d" system/controlDict
 "$bin/blockParticles" > log.blockParticles
 OMP_NUM_THREADS=$threads "$bin/sphWaveFoam" > log.sphWaveFoam 2>&1
@@ -34,8 +39,9 @@ awk -v threads="$threads" -v cpu="$cpu" '
     /^Particles/ { n = $2 }
     /^End:/ { steps = $2; ms = $(NF-12) }
     /^End:/ { for (i = 1; i <= NF; ++i) if ($i == "ms") ms = $(i-1) }
+    /^Pairs:/ { ppp = $2; for (i = 1; i <= NF; ++i) { if ($i == "pair") pps = $(i-1); if ($i == "MiB,") mib = $(i-1); if ($i == "bytes") bpp = $(i-1) } }
     /neighbour search|kernel sums|forces|corrections|integration/ && /%/ { phase[$0] = 1; line = line sprintf("%s;", $0) }
     END {
-        printf "particles,steps,threads,msPerStep,particleStepsPerSecond,cpu\n%d,%d,%d,%.2f,%.4g,%s\n", n, steps, threads, ms, n / (ms / 1000), cpu
+        printf "particles,steps,threads,msPerStep,particleStepsPerSecond,pairsPerParticle,pairInteractionsPerSecond,peakMiB,bytesPerParticle,cpu\n%d,%d,%d,%.2f,%.4g,%s,%s,%s,%s,%s\n", n, steps, threads, ms, n / (ms / 1000), ppp, pps, mib, bpp, cpu
     }' log.sphWaveFoam
 grep -A6 "^Time per phase" log.sphWaveFoam

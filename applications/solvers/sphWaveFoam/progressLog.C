@@ -1,5 +1,7 @@
 #include "progressLog.H"
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -103,6 +105,15 @@ void ProgressLog::finish() const
         << 1000 * wall / std::max(1L, steps_) << " ms per step, " << steps_ * double(n) / std::max(wall, 1e-9)
         << " particle-steps/s (" << n << " particles), " << solver_.neighbourBuilds()
         << " neighbour searches\n";
+    // The pairs of the neighbour list (skin included) at the end, and the peak resident
+    // memory of the process (getrusage: kilobytes on Linux).
+    const double pairs = double(solver_.pairCount());
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const double peakBytes = double(usage.ru_maxrss) * 1024;
+    os_ << "Pairs: " << std::setprecision(4) << pairs / std::max<double>(1, double(n)) << " per particle (skin included), "
+        << pairs * double(steps_) / std::max(wall, 1e-9) << " pair interactions/s; peak memory "
+        << peakBytes / (1024 * 1024) << " MiB, " << peakBytes / std::max<double>(1, double(n)) << " bytes per particle\n";
     double total = 0;
     for (double s : solver_.phaseSeconds()) total += s;
     os_ << "Time per phase:\n";
