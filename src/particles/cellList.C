@@ -58,50 +58,44 @@ void NeighbourList::build(const CellList& cells, const ParticleSet& particles, d
     const int reach = int(std::ceil(radius / cells.cellSize()));
     const double* x = particles.x.data();
     const double* z = particles.z.data();
-    count_.assign(n, 0);
 
-    for (;;)
-    {
-        neighbours_.resize(n * std::size_t(stride_));
-        bool overflow = false;
-#pragma omp parallel for schedule(static) reduction(|| : overflow)
-        for (std::size_t i = 0; i < n; ++i)
+    // Visits the neighbours of i in cell order (the same order in both passes).
+    const auto visit = [&](std::size_t i, auto&& found) {
+        const int c = cells.cellOf(x[i], z[i]);
+        const int cx = c % cells.nx(), cz = c / cells.nx();
+        for (int b = std::max(cz - reach, 0); b <= std::min(cz + reach, cells.nz() - 1); ++b)
         {
-            const int c = cells.cellOf(x[i], z[i]);
-            const int cx = c % cells.nx(), cz = c / cells.nx();
-            std::uint32_t* out = neighbours_.data() + i * std::size_t(stride_);
-            std::uint32_t k = 0;
-            for (int b = std::max(cz - reach, 0); b <= std::min(cz + reach, cells.nz() - 1); ++b)
+            // Cells of one row are contiguous in the sorted order: one range per row.
+            const int a0 = std::max(cx - reach, 0), a1 = std::min(cx + reach, cells.nx() - 1);
+            const std::uint32_t j0 = cells.cellStart(b * cells.nx() + a0);
+            const std::uint32_t j1 = cells.cellStart(b * cells.nx() + a1 + 1);
+            for (std::uint32_t j = j0; j < j1; ++j)
             {
-                // Cells of one row are contiguous in the sorted order: one range per row.
-                const int a0 = std::max(cx - reach, 0), a1 = std::min(cx + reach, cells.nx() - 1);
-                const std::uint32_t j0 = cells.cellStart(b * cells.nx() + a0);
-                const std::uint32_t j1 = cells.cellStart(b * cells.nx() + a1 + 1);
-                for (std::uint32_t j = j0; j < j1; ++j)
-                {
-                    if (j == i) continue;
-                    const double ex = x[i] - x[j], ez = z[i] - z[j];
-                    if (ex * ex + ez * ez < r2)
-                    {
-                        if (k < std::uint32_t(stride_)) out[k] = j;
-                        ++k;
-                    }
-                }
+                if (j == i) continue;
+                const double ex = x[i] - x[j], ez = z[i] - z[j];
+                if (ex * ex + ez * ez < r2) found(j);
             }
-            count_[i] = k;
-            if (k > std::uint32_t(stride_)) overflow = true;
         }
-        if (!overflow) return;
-        const std::uint32_t most = *std::max_element(count_.begin(), count_.end());
-        stride_ = int(most + most / 4 + 4);
-    }
-}
+    };
 
-std::size_t NeighbourList::pairs() const
-{
-    std::size_t s = 0;
-    for (auto c : count_) s += c;
-    return s;
+    // Count, offsets, fill: two searches, but no per-particle maximum to guess and no
+    // memory beyond the pairs themselves.
+    offsets_.assign(n + 1, 0);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        std::size_t k = 0;
+        visit(i, [&](std::uint32_t) { ++k; });
+        offsets_[i + 1] = k;
+    }
+    for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+    neighbours_.resize(offsets_[n]);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        std::uint32_t* out = neighbours_.data() + offsets_[i];
+        visit(i, [&](std::uint32_t j) { *out++ = j; });
+    }
 }
 
 } // namespace swf

@@ -38,22 +38,25 @@ private:
     std::vector<std::uint32_t> cellIndex_, order_;
 };
 
+// The neighbours of every particle within a radius, in compressed rows (CSR): the
+// neighbours of i are entries offset(i) .. offset(i + 1) - 1 of one array, so the list
+// holds exactly the pairs found (no padding to the most crowded particle) and per-pair
+// data of the passes (the cached kernel gradient factor) uses the same index.
 class NeighbourList
 {
 public:
     void build(const CellList& cells, const ParticleSet& particles, double radius);
 
-    int stride() const { return stride_; }
-    const std::uint32_t* begin(std::size_t i) const { return neighbours_.data() + i * std::size_t(stride_); }
-    const std::uint32_t* end(std::size_t i) const { return begin(i) + count_[i]; }
-    std::uint32_t count(std::size_t i) const { return count_[i]; }
-    std::size_t size() const { return count_.size(); }
-    std::size_t pairs() const;    // total directed pairs
+    std::size_t offset(std::size_t i) const { return offsets_[i]; }
+    const std::uint32_t* begin(std::size_t i) const { return neighbours_.data() + offsets_[i]; }
+    const std::uint32_t* end(std::size_t i) const { return neighbours_.data() + offsets_[i + 1]; }
+    std::uint32_t count(std::size_t i) const { return std::uint32_t(offsets_[i + 1] - offsets_[i]); }
+    std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+    std::size_t pairs() const { return offsets_.empty() ? 0 : offsets_.back(); }    // total directed pairs
 
 private:
-    int stride_ = 64;
     std::vector<std::uint32_t> neighbours_;
-    std::vector<std::uint32_t> count_;
+    std::vector<std::size_t> offsets_;
 };
 
 } // namespace swf

@@ -28,7 +28,7 @@ std::uint32_t kernelSums(const Kernel& kernel, const NeighbourList& nl, const Pa
     const double* z = P.z.data();
     const double* rho = P.rho.data();
     const double rTiny = 1e-12 * kernel.h;
-    f.pairGradFactor.resize(nl.size() * std::size_t(nl.stride()));
+    f.pairGradFactor.resize(nl.pairs());
     double* __restrict pairF = f.pairGradFactor.data();
     std::uint32_t nMax = 0;
 #pragma omp parallel for schedule(static) reduction(max : nMax)
@@ -36,7 +36,7 @@ std::uint32_t kernelSums(const Kernel& kernel, const NeighbourList& nl, const Pa
     {
         double sumW = W0, sumRhoW = W0 * rho[i];
         std::uint32_t count = 1;
-        double* __restrict Fi = pairF + i * std::size_t(nl.stride());
+        double* __restrict Fi = pairF + nl.offset(i);
         const std::uint32_t* __restrict js = nl.begin(i);
         const int count_i = int(nl.count(i));
         const double xi = x[i], zi = z[i];
@@ -81,7 +81,7 @@ void correctionMatrices(const Kernel& kernel, const BonetLokCorrection& correcti
         if (P.type[i] == std::uint8_t(ParticleType::fluid) && double(f.N[i]) >= correction.minNeighbours)
         {
             double Mxx = 0, Mxz = 0, Mzz = 0;
-            const double* Fi = f.pairGradFactor.data() + i * std::size_t(nl.stride());
+            const double* Fi = f.pairGradFactor.data() + nl.offset(i);
             for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp, ++Fi)
             {
                 const std::uint32_t j = *jp;
@@ -134,7 +134,7 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
     const auto interact = [&]<bool Fluid>(std::size_t i) {
         double Lxx = 1, Lxz = 0, Lzz = 1;
         if constexpr (Correction::enabled) { Lxx = f.Lxx[i]; Lxz = f.Lxz[i]; Lzz = f.Lzz[i]; }
-        const double* Fi = f.pairGradFactor.data() + i * std::size_t(nl.stride());
+        const double* Fi = f.pairGradFactor.data() + nl.offset(i);
         double dRho = 0, accX = 0, accZ = 0;
         for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp, ++Fi)
         {

@@ -158,10 +158,10 @@ TEST(CellList, sortByCellIsAStablePermutation)
     EXPECT_EQ(again.id, P.id);
 }
 
-TEST(CellList, strideGrowsForCrowdedParticles)
+TEST(CellList, crowdedParticlesKeepAllTheirNeighbours)
 {
-    // 300 particles in a clump smaller than the radius: each has 299 neighbours, far more
-    // than the initial stride of 64, plus a sparse background.
+    // 300 particles in a clump smaller than the radius: each has 299 neighbours, several
+    // times the usual count, plus a sparse background.
     ParticleSet P;
     std::mt19937 gen(5);
     std::uniform_real_distribution<double> C(0.0, 0.004), U(0.0, 1.0);
@@ -170,12 +170,17 @@ TEST(CellList, strideGrowsForCrowdedParticles)
     CellList cells;
     cells.sortByCell(P, 0.01);
     NeighbourList nl;
-    EXPECT_EQ(nl.stride(), 64);
     nl.build(cells, P, 0.01);
     std::uint32_t most = 0;
-    for (std::size_t i = 0; i < P.size(); ++i) most = std::max(most, nl.count(i));
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        most = std::max(most, nl.count(i));
+        EXPECT_EQ(nl.offset(i), total);    // rows follow each other without gaps
+        total += nl.count(i);
+    }
     EXPECT_GE(most, 299u);
-    EXPECT_GE(nl.stride(), int(most));
-    // Nothing was cut off when the stride grew.
+    EXPECT_EQ(nl.pairs(), total);
+    // Nothing was cut off.
     expectSameAsBruteForce(nl, P, 0.01, "crowded");
 }
