@@ -32,10 +32,12 @@ cmp "$case/table1.piped.csv" "$file" || { diff "$case/table1.piped.csv" "$file" 
 echo "pipeline.sh: identical tables:"; cat "$file"
 
 err() { awk -F, -v q="$1" '$1 == q { print ($4 < 0 ? -$4 : $4) }' "$file"; }
-f=$(err frequency_Hz); e=$(err energy_J_m2)
-[ -n "$f" ] && [ -n "$e" ] || fail "missing frequency or energy error in $file"
+f=$(err frequency_Hz); e=$(err energy_J_m2); k=$(err energyKinetic_J_m2)
+[ -n "$f" ] && [ -n "$e" ] && [ -n "$k" ] || fail "missing frequency or energy error in $file"
 awk -v f="$f" 'BEGIN { exit !(f < 0.1) }' || fail "frequency error $f % >= 0.1 %"
 awk -v e="$e" 'BEGIN { exit !(e < 3) }' || fail "energy error $e % >= 3 %"
+# 2 x kinetic: the same lattice error (equipartition holds for each half, testParticleEnergy.C).
+awk -v e="$k" 'BEGIN { exit !(e < 3) }' || fail "2 x kinetic energy error $k % >= 3 %"
 grep -qiw nan "$file" "$case/log.waveEnergy" && fail "NaN printed"
 
 if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then

@@ -247,6 +247,13 @@ std::vector<TableRow> makeTable1(const Table1Input& in)
     rows.push_back({"energy_J_m2", "energy E [J/m^2]: rho g H^2/8 (target H) vs particles (eq. 22)", Et, in.particleEnergy});
     rows.push_back({"energyMeasuredH_J_m2", "energy E [J/m^2]: rho g H^2/8 (measured H) vs particles (eq. 22)", Em,
                     in.particleEnergy});
+    // Equipartition: a progressive linear wave has as much kinetic energy as potential, so
+    // 2 x kinetic measures E without the potential part's reference heights, which the
+    // settling of the particle column shifts by more than the wave's own potential energy.
+    std::optional<double> twiceKinetic;
+    if (in.particleKinetic) twiceKinetic = 2 * *in.particleKinetic;
+    rows.push_back({"energyKinetic_J_m2", "energy E [J/m^2]: rho g H^2/8 (target H) vs 2 x kinetic of the particles", Et,
+                    twiceKinetic});
     rows.push_back({"secondHarmonic_m", "second harmonic a2 [m]: Stokes 2nd order (measured amplitude) vs fit",
                     stokesSecondHarmonicAmplitude(0.5 * Hm, w.k, w.depth), in.measuredSecondHarmonic});
     for (TableRow& r : rows)

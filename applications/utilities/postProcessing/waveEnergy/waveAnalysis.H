@@ -116,6 +116,7 @@ struct Table1Input
     double measuredHeight = 0;                // zero-crossing mean H
     double measuredSecondHarmonic = 0;        // a2 of the harmonic fit
     std::optional<double> particleEnergy;     // eq. 22, averaged over the window's time folders
+    std::optional<double> particleKinetic;    // its kinetic part alone, averaged the same way
 };
 
 std::vector<TableRow> makeTable1(const Table1Input& in);

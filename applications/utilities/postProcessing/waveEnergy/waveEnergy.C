@@ -182,7 +182,7 @@ int main(int argc, char** argv)
         }
 
         // -- Energy from the particles (eq. 22) ------------------------------------------------
-        std::optional<double> particleE;
+        std::optional<double> particleE, particleKinetic;
         std::optional<TimeFolder> profileTime;
         {
             std::vector<TimeFolder> inside;
@@ -196,7 +196,7 @@ int main(int argc, char** argv)
                 std::cout << "    fewer than 2 time folders in the window: energy skipped\n";
             else
             {
-                double sum = 0;
+                double sum = 0, sumKinetic = 0;
                 for (const TimeFolder& t : inside)
                 {
                     const ParticleSet P = readParticleTime(caseDir, t.name);
@@ -204,9 +204,12 @@ int main(int argc, char** argv)
                     std::cout << "    t = " << t.name << ": E = " << e.total() << " J/m^2 (kinetic " << e.kinetic
                               << ", potential " << e.potential << ", " << e.count << " particles)\n";
                     sum += e.total();
+                    sumKinetic += e.kinetic;
                 }
                 particleE = sum / double(inside.size());
-                std::cout << "    mean E_SPH = " << *particleE << " J/m^2\n";
+                particleKinetic = sumKinetic / double(inside.size());
+                std::cout << "    mean E_SPH = " << *particleE << " J/m^2, 2 x mean kinetic = " << 2 * *particleKinetic
+                          << " J/m^2 (equipartition; no reference heights)\n";
             }
         }
 
@@ -248,6 +251,7 @@ int main(int argc, char** argv)
         in.measuredHeight = r.measuredHeight();
         in.measuredSecondHarmonic = a2;
         in.particleEnergy = particleE;
+        in.particleKinetic = particleKinetic;
         const std::vector<TableRow> rows = makeTable1(in);
 
         const fs::path outDir = caseDir / "postProcessing" / "waveEnergy" / tableTimeName(input, table.t.front());
