@@ -78,14 +78,14 @@ void FlapWavemaker::rampValue(double t, double& R, double& dR, double& d2R) cons
 
 double FlapWavemaker::angle(double t) const
 {
-    double R, dR, d2R;
+    double R = 1, dR = 0, d2R = 0;
     rampValue(t, R, dR, d2R);
     return theta0_ * R * std::sin(omega_ * t);
 }
 
 BodyMotion::Kinematics FlapWavemaker::kinematics(double x0, double z0, double t) const
 {
-    double R, dR, d2R;
+    double R = 1, dR = 0, d2R = 0;
     rampValue(t, R, dR, d2R);
     const double s = std::sin(omega_ * t), c = std::cos(omega_ * t);
     const double theta = theta0_ * R * s;

@@ -200,7 +200,7 @@ TEST(WaveAnalysis, tableRowsAndErrors)
     in.measuredHeight = 0.9 * H;
     in.measuredSecondHarmonic = 1e-4;
     const auto rows = makeTable1(in);
-    ASSERT_EQ(rows.size(), 7u);
+    ASSERT_EQ(rows.size(), 8u);
     EXPECT_NEAR(*rows[0].errorPercent(), 1.0, 1e-9);
     EXPECT_NEAR(*rows[2].errorPercent(), -10.0, 1e-9);
     EXPECT_NEAR(*rows[3].theory, 1000 * 9.81 * H * H / 8, 1e-12);
@@ -259,7 +259,7 @@ TEST(WaveEnergyApp, rampedSineRecoversFrequencyAndAmplitude)
     const fs::path out = dir / "postProcessing" / "waveEnergy" / "0";
     ASSERT_TRUE(fs::exists(out / "table1.md"));
     auto rows = readTable1(out / "table1.csv");
-    ASSERT_EQ(rows.size(), 7u);
+    ASSERT_EQ(rows.size(), 8u);
     EXPECT_NEAR(number(rows["frequency_Hz"][1]) / f - 1, 0, 1e-3);
     EXPECT_NEAR(number(rows["frequency_Hz"][0]), w.frequency, 1e-9);
     EXPECT_NEAR(number(rows["frequency_Hz"][2]), 100 * (number(rows["frequency_Hz"][1]) / w.frequency - 1), 1e-6);
@@ -271,6 +271,8 @@ TEST(WaveEnergyApp, rampedSineRecoversFrequencyAndAmplitude)
     EXPECT_NEAR(number(rows["energyMeasuredH_J_m2"][0]) / (1000 * 9.81 * 4 * a * a / 8) - 1, 0, 2e-3);
     EXPECT_NEAR(number(rows["energyKinetic_J_m2"][0]), 1000 * 9.81 * H * H / 8, 1e-9);
     EXPECT_TRUE(rows["energyKinetic_J_m2"][1].empty());
+    EXPECT_NEAR(number(rows["energyKineticMeasuredH_J_m2"][0]) / (1000 * 9.81 * 4 * a * a / 8) - 1, 0, 2e-3);
+    EXPECT_TRUE(rows["energyKineticMeasuredH_J_m2"][1].empty());
     EXPECT_TRUE(fs::exists(out / "decay.csv"));
 }
 

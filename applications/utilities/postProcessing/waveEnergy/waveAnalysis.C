@@ -254,6 +254,10 @@ std::vector<TableRow> makeTable1(const Table1Input& in)
     if (in.particleKinetic) twiceKinetic = 2 * *in.particleKinetic;
     rows.push_back({"energyKinetic_J_m2", "energy E [J/m^2]: rho g H^2/8 (target H) vs 2 x kinetic of the particles", Et,
                     twiceKinetic});
+    // The same against the measured H: whether the energy the particles carry is that of
+    // the wave the gauge sees (the comparison the paper's Table 1 makes).
+    rows.push_back({"energyKineticMeasuredH_J_m2",
+                    "energy E [J/m^2]: rho g H^2/8 (measured H) vs 2 x kinetic of the particles", Em, twiceKinetic});
     rows.push_back({"secondHarmonic_m", "second harmonic a2 [m]: Stokes 2nd order (measured amplitude) vs fit",
                     stokesSecondHarmonicAmplitude(0.5 * Hm, w.k, w.depth), in.measuredSecondHarmonic});
     for (TableRow& r : rows)
