@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "error.H"
+#include "resizeForOverwrite.H"
 
 namespace swf {
 
@@ -89,7 +90,7 @@ void NeighbourList::build(const CellList& cells, const ParticleSet& particles, d
         offsets_[i + 1] = k;
     }
     for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-    neighbours_.resize(offsets_[n]);
+    resizeForOverwrite(neighbours_, offsets_[n]);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {

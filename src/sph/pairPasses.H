@@ -11,6 +11,7 @@
 #include "densityDiffusion.H"
 #include "equationOfState.H"
 #include "particleSet.H"
+#include "resizeForOverwrite.H"
 #include "sphFields.H"
 #include "sphSchemes.H"
 
@@ -28,7 +29,7 @@ std::uint32_t kernelSums(const Kernel& kernel, const NeighbourList& nl, const Pa
     const double* z = P.z.data();
     const double* rho = P.rho.data();
     const double rTiny = 1e-12 * kernel.h;
-    f.pairGradFactor.resize(nl.pairs());
+    resizeForOverwrite(f.pairGradFactor, nl.pairs());
     double* __restrict pairF = f.pairGradFactor.data();
     std::uint32_t nMax = 0;
 #pragma omp parallel for schedule(static) reduction(max : nMax)
