@@ -6,7 +6,8 @@
 #
 #   bench/speedError.sh [-periods P] [-o DIR] [RUN ...]
 #
-#   RUN   name:resolution:"sphSchemes lines"   (default: the study below)
+#   RUN   name:resolution:"sphSchemes lines"   (default: the study below: the default
+#         preset at four resolutions, then one choice changed at a time at lambda/25)
 # Writes DIR/speedError.csv, DIR/speedError.md and DIR/speedError.png (error against
 # wall time, one point per run, the Pareto front marked).
 #------------------------------------------------------------------------------
@@ -22,20 +23,19 @@ while [ $# -gt 0 ]; do
 done
 if [ ${#runs[@]} -eq 0 ]; then
     runs=(
-        "paper-R20:20:"
-        "paper-R25:25:"
-        "paper-R30:30:"
-        "default-R20:20:preset default;"
-        "default-R25:25:preset default;"
-        "default-R30:30:preset default;"
-        "noGradientCorrection-R25:25:kernelGradientCorrection { type none; }"
-        "noShepard-R25:25:densityFilter { type none; }"
-        "noFreeSurfaceCorrection-R25:25:freeSurfaceVelocityCorrection { type none; }"
-        "noShifting-R25:25:shifting { type none; }"
-        "constantMass-R25:25:massRule constant;"
-        "wendland-R25:25:kernel wendlandC2; smoothingLengthRatio 2;"
-        "adami-R25:25:wallTreatment { type adami; }"
+        "default-R20:20:"
+        "default-R25:25:"
+        "default-R30:30:"
+        "default-R40:40:"
+        "paper-R25:25:preset paper;"
+        "shepardFilter-R25:25:densityFilter { type shepard; } densityDiffusion { type none; }"
+        "freeSurfaceCorrection-R25:25:freeSurfaceVelocityCorrection { type ozbulut; epsilon 0.075; epsilonUnits dxInMetres; }"
+        "quintic-R25:25:kernel quintic; smoothingLengthRatio 1.33;"
+        "gradientCorrection-R25:25:kernelGradientCorrection { type bonetLok; }"
+        "shifting-R25:25:shifting { type xu; coefficient 0.04; }"
         "c0flow10-R25:25:soundSpeed { reference flowSpeed; speed 1.57; coefficient 10; } timeStep { CFL 0.4; velocity maxSpeed; }"
+        "numberDensityMass-R25:25:massRule numberDensity;"
+        "adami-R25:25:wallTreatment { type adami; }"
     )
 fi
 bin="${SWF_BUILD_DIR:-$root/build}/bin"
