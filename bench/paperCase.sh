@@ -4,7 +4,7 @@
 # (66,284 particles, the paper's 66,690 within 0.6 %), the paper preset with every
 # correction and the predictor-corrector scheme, run for a number of steps after
 # a start-up. Prints one CSV line (speed, pairs, peak memory) and the time per phase.
-# -resolution 400 gives about 1.06 million particles (cost and memory scaling).
+# -resolution 400 gives 1,015,082 particles (cost and memory scaling).
 #
 #   bench/paperCase.sh [-steps N] [-warmup N] [-threads T] [-resolution R] [-preset paper|default] [-schemes "extra lines"]
 #------------------------------------------------------------------------------
