@@ -91,6 +91,8 @@ struct TimeStepScheme
     std::string velocity = "waveCelerity";    // waveCelerity | maxSpeed
 };
 
+// The member values below only initialise the object: read() sets every choice from the
+// preset (see the comment above) and the dictionary's entries.
 struct SphSchemes
 {
     std::string preset = "default";
