@@ -57,9 +57,10 @@ FlapWavemaker::FlapWavemaker(const ParticleSet& particles, const Dictionary& d, 
 
 void FlapWavemaker::rampValue(double t, double& R, double& dR, double& d2R) const
 {
+    R = 1; dR = 0; d2R = 0;    // no ramp, and the end of a finite one
     switch (ramp_)
     {
-        case Ramp::none: R = 1; dR = 0; d2R = 0; return;
+        case Ramp::none: return;
         case Ramp::tanh:
         {
             const double a = 3.0 / rampDuration_, th = std::tanh(a * t), s2 = 1 - th * th;
@@ -68,7 +69,7 @@ void FlapWavemaker::rampValue(double t, double& R, double& dR, double& d2R) cons
         }
         case Ramp::cosine:
         {
-            if (t >= rampDuration_) { R = 1; dR = 0; d2R = 0; return; }
+            if (t >= rampDuration_) return;
             const double a = M_PI / rampDuration_;
             R = 0.5 * (1 - std::cos(a * t)); dR = 0.5 * a * std::sin(a * t); d2R = 0.5 * a * a * std::cos(a * t);
             return;
@@ -78,14 +79,14 @@ void FlapWavemaker::rampValue(double t, double& R, double& dR, double& d2R) cons
 
 double FlapWavemaker::angle(double t) const
 {
-    double R = 1, dR = 0, d2R = 0;
+    double R, dR, d2R;
     rampValue(t, R, dR, d2R);
     return theta0_ * R * std::sin(omega_ * t);
 }
 
 BodyMotion::Kinematics FlapWavemaker::kinematics(double x0, double z0, double t) const
 {
-    double R = 1, dR = 0, d2R = 0;
+    double R, dR, d2R;
     rampValue(t, R, dR, d2R);
     const double s = std::sin(omega_ * t), c = std::cos(omega_ * t);
     const double theta = theta0_ * R * s;
