@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "cellList.H"
+#include "neighbourList.H"
 #include "pairPasses.H"
 
 using namespace swf;
@@ -64,6 +65,25 @@ void neighbourSearch(benchmark::State& state)
     state.SetItemsProcessed(state.iterations() * std::int64_t(b.P.size()));
 }
 
+// Decoding every particle's neighbours into the passes' stack buffer (their common
+// first step).
+void gatherNeighbours(benchmark::State& state)
+{
+    Block b(int(state.range(0)));
+    for (auto _ : state)
+    {
+        std::uint64_t sum = 0;
+        std::uint32_t js[NeighbourList::maxNeighbours];
+        for (std::size_t i = 0; i < b.P.size(); ++i)
+        {
+            const int count = b.nl.gather(i, js);
+            sum += js[count / 2];
+        }
+        benchmark::DoNotOptimize(sum);
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(b.nl.pairs()));
+}
+
 void kernelSumsShepard(benchmark::State& state)
 {
     Block b(int(state.range(0)));
@@ -75,7 +95,7 @@ void correctionMatrices(benchmark::State& state)
 {
     Block b(int(state.range(0)));
     BonetLokCorrection c;
-    for (auto _ : state) pairPasses::correctionMatrices(b.kernel, c, b.nl, b.P, b.f);
+    for (auto _ : state) benchmark::DoNotOptimize(pairPasses::correctionMatrices(b.kernel, c, b.nl, b.P, b.f));
     state.SetItemsProcessed(state.iterations() * std::int64_t(b.nl.pairs()));
 }
 
@@ -84,7 +104,6 @@ void forces(benchmark::State& state)
 {
     Block b(int(state.range(0)));
     Correction c;
-    if constexpr (Correction::enabled) pairPasses::correctionMatrices(b.kernel, BonetLokCorrection{}, b.nl, b.P, b.f);
     LaminarViscosity visc{1e-6, 0.01 * b.kernel.h * b.kernel.h};
     for (auto _ : state)
         pairPasses::forces(b.kernel, c, visc, NoDensityDiffusion{}, b.nl, b.P, b.f, 0.0, -9.81, true);
@@ -94,6 +113,7 @@ void forces(benchmark::State& state)
 } // namespace
 
 BENCHMARK(neighbourSearch)->Arg(4096)->Arg(65536)->Unit(benchmark::kMillisecond);
+BENCHMARK(gatherNeighbours)->Arg(4096)->Arg(65536)->Unit(benchmark::kMillisecond);
 BENCHMARK(kernelSumsShepard)->Arg(4096)->Arg(65536)->Unit(benchmark::kMillisecond);
 BENCHMARK(correctionMatrices)->Arg(4096)->Arg(65536)->Unit(benchmark::kMillisecond);
 BENCHMARK(forces<NoKernelGradientCorrection>)->Arg(4096)->Arg(65536)->Unit(benchmark::kMillisecond);

@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "error.H"
-#include "resizeForOverwrite.H"
 
 namespace swf {
 
@@ -50,53 +49,6 @@ void CellList::sortByCell(ParticleSet& particles, double cellSize)
     std::vector<std::uint32_t> next(cellStart_.begin(), cellStart_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) order_[next[cellIndex_[i]]++] = std::uint32_t(i);
     particles.reorder(order_);
-}
-
-void NeighbourList::build(const CellList& cells, const ParticleSet& particles, double radius)
-{
-    const std::size_t n = particles.size();
-    const double r2 = radius * radius;
-    const int reach = int(std::ceil(radius / cells.cellSize()));
-    const double* x = particles.x.data();
-    const double* z = particles.z.data();
-
-    // Visits the neighbours of i in cell order (the same order in both passes).
-    const auto visit = [&](std::size_t i, auto&& found) {
-        const int c = cells.cellOf(x[i], z[i]);
-        const int cx = c % cells.nx(), cz = c / cells.nx();
-        for (int b = std::max(cz - reach, 0); b <= std::min(cz + reach, cells.nz() - 1); ++b)
-        {
-            // Cells of one row are contiguous in the sorted order: one range per row.
-            const int a0 = std::max(cx - reach, 0), a1 = std::min(cx + reach, cells.nx() - 1);
-            const std::uint32_t j0 = cells.cellStart(b * cells.nx() + a0);
-            const std::uint32_t j1 = cells.cellStart(b * cells.nx() + a1 + 1);
-            for (std::uint32_t j = j0; j < j1; ++j)
-            {
-                if (j == i) continue;
-                const double ex = x[i] - x[j], ez = z[i] - z[j];
-                if (ex * ex + ez * ez < r2) found(j);
-            }
-        }
-    };
-
-    // Count, offsets, fill: two searches, but no per-particle maximum to guess and no
-    // memory beyond the pairs themselves.
-    offsets_.assign(n + 1, 0);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        std::size_t k = 0;
-        visit(i, [&](std::uint32_t) { ++k; });
-        offsets_[i + 1] = k;
-    }
-    for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-    resizeForOverwrite(neighbours_, offsets_[n]);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        std::uint32_t* out = neighbours_.data() + offsets_[i];
-        visit(i, [&](std::uint32_t j) { *out++ = j; });
-    }
 }
 
 } // namespace swf

@@ -1,13 +1,11 @@
 #pragma once
-// Cell-linked list over cell-sorted particles, and the neighbour list built from it.
+// Cell-linked list over cell-sorted particles (the neighbour list is built from it:
+// neighbourList.H).
 //
 // sortByCell() reorders the ParticleSet so that the particles of a cell are contiguous
 // (a stable counting sort: equal input gives equal order, which restarts rely on).
-// NeighbourList then holds, for each particle, every other particle within `radius`,
-// in a fixed-stride table: particle i's neighbours are
-//     neighbours[i*stride .. i*stride + count[i]).
-// Lists are full (i sees j and j sees i), so every pass is a parallel loop over i
-// that writes only to i: no atomics, and results independent of the thread count.
+// Cells are numbered row by row (c = cz*nx + cx), so the cells of one row are contiguous
+// as well.
 
 #include <cstdint>
 #include <vector>
@@ -29,6 +27,7 @@ public:
     double z0() const { return z0_; }
     // Particles of cell (cx, cz): [cellStart(c), cellStart(c+1)), c = cz*nx + cx.
     std::uint32_t cellStart(int c) const { return cellStart_[std::size_t(c)]; }
+    const std::vector<std::uint32_t>& cellStarts() const { return cellStart_; }    // nx*nz + 1 entries
     int cellOf(double x, double z) const;
 
 private:
@@ -36,27 +35,6 @@ private:
     int nx_ = 0, nz_ = 0;
     std::vector<std::uint32_t> cellStart_;
     std::vector<std::uint32_t> cellIndex_, order_;
-};
-
-// The neighbours of every particle within a radius, in compressed rows (CSR): the
-// neighbours of i are entries offset(i) .. offset(i + 1) - 1 of one array, so the list
-// holds exactly the pairs found (no padding to the most crowded particle) and per-pair
-// data of the passes (the cached kernel gradient factor) uses the same index.
-class NeighbourList
-{
-public:
-    void build(const CellList& cells, const ParticleSet& particles, double radius);
-
-    std::size_t offset(std::size_t i) const { return offsets_[i]; }
-    const std::uint32_t* begin(std::size_t i) const { return neighbours_.data() + offsets_[i]; }
-    const std::uint32_t* end(std::size_t i) const { return neighbours_.data() + offsets_[i + 1]; }
-    std::uint32_t count(std::size_t i) const { return std::uint32_t(offsets_[i + 1] - offsets_[i]); }
-    std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
-    std::size_t pairs() const { return offsets_.empty() ? 0 : offsets_.back(); }    // total directed pairs
-
-private:
-    std::vector<std::uint32_t> neighbours_;
-    std::vector<std::size_t> offsets_;
 };
 
 } // namespace swf

@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cstring>
+#include <limits>
 #include <ostream>
 #include <system_error>
 
@@ -19,6 +20,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkSmartPointer.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataReader.h>
@@ -60,15 +63,19 @@ private:
     std::string messages_;
 };
 
+// A VTK array over the particles' own values, without a copy (VTK neither changes nor
+// frees them: the writer only reads): a write of a million particles then needs only
+// the points and the velocity vectors as extra memory.
 template<class ArrayT, class T>
-vtkNew<ArrayT> makeArray(const char* name, const std::vector<T>& values)
+vtkNew<ArrayT> viewArray(const char* name, const std::vector<T>& values)
 {
     static_assert(sizeof(typename ArrayT::ValueType) == sizeof(T));
     vtkNew<ArrayT> a;
     a->SetName(name);
     a->SetNumberOfComponents(1);
-    a->SetNumberOfTuples(vtkIdType(values.size()));
-    if (!values.empty()) std::memcpy(a->GetVoidPointer(0), values.data(), values.size() * sizeof(T));
+    if (!values.empty())
+        a->SetArray(reinterpret_cast<typename ArrayT::ValueType*>(const_cast<T*>(values.data())),
+                    vtkIdType(values.size()), 1);
     return a;
 }
 
@@ -159,10 +166,22 @@ void writeParticlesVtp(const fs::path& file, const ParticleSet& ps, double time)
     poly->SetPoints(points);
 
     // One vertex cell per point, so that ParaView draws them with any representation.
-    vtkNew<vtkIdTypeArray> connectivity;
-    connectivity->SetNumberOfTuples(nn);
-    vtkIdType* pc = connectivity->GetPointer(0);
-    for (vtkIdType i = 0; i < nn; ++i) pc[i] = i;
+    // 32-bit connectivity (and offsets) where it fits: half the memory of vtkIdType.
+    vtkSmartPointer<vtkDataArray> connectivity;
+    if (n < std::size_t(std::numeric_limits<std::int32_t>::max()))
+    {
+        vtkNew<vtkTypeInt32Array> c32;
+        c32->SetNumberOfTuples(nn);
+        for (vtkIdType i = 0; i < nn; ++i) c32->SetValue(i, std::int32_t(i));
+        connectivity = c32;
+    }
+    else
+    {
+        vtkNew<vtkIdTypeArray> c64;
+        c64->SetNumberOfTuples(nn);
+        for (vtkIdType i = 0; i < nn; ++i) c64->SetValue(i, i);
+        connectivity = c64;
+    }
     vtkNew<vtkCellArray> verts;
     verts->SetData(1, connectivity);
     poly->SetVerts(verts);
@@ -180,14 +199,14 @@ void writeParticlesVtp(const fs::path& file, const ParticleSet& ps, double time)
     }
     vtkPointData* pd = poly->GetPointData();
     pd->AddArray(velocity);
-    pd->AddArray(makeArray<vtkDoubleArray>("rho", ps.rho));
-    pd->AddArray(makeArray<vtkDoubleArray>("p", ps.p));
-    pd->AddArray(makeArray<vtkDoubleArray>("mass", ps.mass));
-    pd->AddArray(makeArray<vtkDoubleArray>("x0", ps.x0));
-    pd->AddArray(makeArray<vtkDoubleArray>("z0", ps.z0));
-    pd->AddArray(makeArray<vtkTypeInt64Array>("id", ps.id));
-    pd->AddArray(makeArray<vtkUnsignedCharArray>("type", ps.type));
-    pd->AddArray(makeArray<vtkIntArray>("bodyId", ps.bodyId));
+    pd->AddArray(viewArray<vtkDoubleArray>("rho", ps.rho));
+    pd->AddArray(viewArray<vtkDoubleArray>("p", ps.p));
+    pd->AddArray(viewArray<vtkDoubleArray>("mass", ps.mass));
+    pd->AddArray(viewArray<vtkDoubleArray>("x0", ps.x0));
+    pd->AddArray(viewArray<vtkDoubleArray>("z0", ps.z0));
+    pd->AddArray(viewArray<vtkTypeInt64Array>("id", ps.id));
+    pd->AddArray(viewArray<vtkUnsignedCharArray>("type", ps.type));
+    pd->AddArray(viewArray<vtkIntArray>("bodyId", ps.bodyId));
 
     vtkFieldData* fd = poly->GetFieldData();
     fd->AddArray(makeScalar("time", time));

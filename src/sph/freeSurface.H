@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "cellList.H"
+#include "neighbourList.H"
 #include "particleSet.H"
 #include "sphFields.H"
 
@@ -44,9 +44,11 @@ void correctFreeSurfaceVelocity(const Kernel& kernel, const NeighbourList& nl, P
         double du = 0, dw = 0;
         if (f.freeSurface[i])
         {
-            for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp)
+            std::uint32_t js[NeighbourList::maxNeighbours];
+            const int count = nl.gather(i, js);
+            for (int k = 0; k < count; ++k)
             {
-                const std::uint32_t j = *jp;
+                const std::uint32_t j = js[k];
                 const double ex = x[i] - x[j], ez = z[i] - z[j];
                 const double W = kernel.W(std::sqrt(ex * ex + ez * ez));
                 du += (u[j] - u[i]) * W;

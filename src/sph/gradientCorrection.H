@@ -6,12 +6,12 @@
 // bonetLok (Bonet & Lok 1999, physics.md eqs. 13-14): grad~_i W_ij = L_i grad_i W_ij with
 //   L_i = [ - sum_j V_j r_ij (x) grad_i W_ij ]^-1,   V_j = 1 / sum_k W_jk,
 // so that the gradient of a linear field is exact. The bracket is symmetric (radial
-// kernel), so L is stored as (Lxx, Lxz, Lzz). Where it is ill-conditioned (det below
+// kernel), so L is held as (xx, xz, zz). Where it is ill-conditioned (det below
 // minDeterminant; about 1 for a full support) or the support is truncated
 // (N_i < fullSupportFraction * max_k N_k; 0.65, the free-surface rule, by default),
 // L falls back to the identity:
 //   kernelGradientCorrection { type bonetLok; minDeterminant 0.1; fullSupportFraction 0.65; }
-// none: grad~ = grad, and the L arrays are never built nor read.
+// none: grad~ = grad, and L is never computed.
 
 #include <vector>
 
@@ -30,6 +30,12 @@ struct BonetLokCorrection
     double minDeterminant = 0.1;
     double fullSupportFraction = 0.65;   // correct only where N_i >= this * max_k N_k
     double minNeighbours = 0;            // that count, set every evaluation
+};
+
+// L_i = [[xx, xz], [xz, zz]]; the identity by default.
+struct CorrectionMatrix
+{
+    double xx = 1, xz = 0, zz = 1;
 };
 
 // Corrected gradient components from L (xx, xz, zz) and the plain gradient (gx, gz).

@@ -4,12 +4,18 @@
 // combination of policies that system/sphSchemes chose (see sphSchemes.H). A policy
 // that is off is a type whose branch `if constexpr` removes: nothing of it is left
 // in the loop.
+//
+// Each pass decodes the neighbours of i into a buffer on its stack (neighbourList.H).
+// The kernel gradient factor of the pairs is either stored by the kernel-sum pass and
+// read by the force pass, or computed again there (gradientFactors.H).
 
 #include <cmath>
+#include <vector>
 
-#include "cellList.H"
 #include "densityDiffusion.H"
 #include "equationOfState.H"
+#include "gradientFactors.H"
+#include "neighbourList.H"
 #include "particleSet.H"
 #include "resizeForOverwrite.H"
 #include "sphFields.H"
@@ -19,8 +25,9 @@ namespace swf::pairPasses {
 
 // Kernel sums (physics.md eqs. 14-16): V_i = 1/sum_j W_ij, N_i, and, with the Shepard
 // filter, rho^_i = sum_j rho_j W_ij / sum_j W_ij (self term included in all sums).
+// With cached gradient factors it also stores F_ij of every pair in f.pairGradFactor.
 // Returns the largest N over fluid particles.
-template<class Kernel, class Filter>
+template<class Kernel, class Filter, class GradientFactors = ComputedGradientFactors>
 std::uint32_t kernelSums(const Kernel& kernel, const NeighbourList& nl, const ParticleSet& P, SphFields& f)
 {
     const std::size_t n = P.size();
@@ -29,20 +36,20 @@ std::uint32_t kernelSums(const Kernel& kernel, const NeighbourList& nl, const Pa
     const double* z = P.z.data();
     const double* rho = P.rho.data();
     const double rTiny = 1e-12 * kernel.h;
-    resizeForOverwrite(f.pairGradFactor, nl.pairs());
+    if constexpr (GradientFactors::cached) resizeForOverwrite(f.pairGradFactor, nl.pairs());
     double* __restrict pairF = f.pairGradFactor.data();
     std::uint32_t nMax = 0;
 #pragma omp parallel for schedule(static) reduction(max : nMax)
     for (std::size_t i = 0; i < n; ++i)
     {
+        std::uint32_t js[NeighbourList::maxNeighbours];
+        const int count_i = nl.gather(i, js);
+        double* __restrict Fi = GradientFactors::cached ? pairF + nl.offset(i) : nullptr;
         double sumW = W0, sumRhoW = W0 * rho[i];
         std::uint32_t count = 1;
-        double* __restrict Fi = pairF + nl.offset(i);
-        const std::uint32_t* __restrict js = nl.begin(i);
-        const int count_i = int(nl.count(i));
         const double xi = x[i], zi = z[i];
-        // An indexed loop over restrict pointers, so that the compiler vectorises it
-        // (sqrt, the kernel and its gradient factor are most of a step's arithmetic).
+        // An indexed loop over the buffer, so that the compiler vectorises it (sqrt and
+        // the kernel are most of this pass's arithmetic).
 #pragma omp simd reduction(+ : sumW, sumRhoW, count)
         for (int k = 0; k < count_i; ++k)
         {
@@ -51,7 +58,7 @@ std::uint32_t kernelSums(const Kernel& kernel, const NeighbourList& nl, const Pa
             const double r2 = ex * ex + ez * ez;
             double w, F;
             kernel.evaluate(std::sqrt(r2) + rTiny, w, F);
-            Fi[k] = F;
+            if constexpr (GradientFactors::cached) Fi[k] = F;
             sumW += w;
             count += (r2 < support2);
             if constexpr (Filter::enabled) sumRhoW += w * rho[j];
@@ -64,52 +71,81 @@ std::uint32_t kernelSums(const Kernel& kernel, const NeighbourList& nl, const Pa
     return nMax;
 }
 
-// Kernel gradient correction matrices L_i (physics.md eq. 14) for every particle,
-// guarded: the identity where the support is not full or the matrix is ill-conditioned,
-// and for boundary particles.
+// The kernel gradient factor (dW/dr)/r of particle i's pairs, F[k] for neighbour js[k]
+// (vectorised; r gets 1e-12 h so that coincident particles give a finite value).
 template<class Kernel>
-void correctionMatrices(const Kernel& kernel, const BonetLokCorrection& correction, const NeighbourList& nl,
-                        const ParticleSet& P, SphFields& f)
+inline void gradientFactors(const Kernel& kernel, const double* __restrict x, const double* __restrict z, std::size_t i,
+                            const std::uint32_t* __restrict js, int count, double* __restrict F)
 {
-    const std::size_t n = P.size();
+    const double xi = x[i], zi = z[i], rTiny = 1e-12 * kernel.h;
+#pragma omp simd
+    for (int k = 0; k < count; ++k)
+    {
+        const std::uint32_t j = js[k];
+        const double ex = xi - x[j], ez = zi - z[j];
+        double w;
+        kernel.evaluate(std::sqrt(ex * ex + ez * ez) + rTiny, w, F[k]);
+    }
+}
+
+// Kernel gradient correction matrix L_i (physics.md eq. 14) of one particle from its
+// pairs' gradient factors, guarded: the identity where the support is not full or the
+// matrix is ill-conditioned, and for boundary particles.
+inline CorrectionMatrix correctionMatrix(const BonetLokCorrection& correction, const ParticleSet& P, const SphFields& f,
+                                         std::size_t i, const std::uint32_t* js, const double* F, int count)
+{
+    CorrectionMatrix L;
+    if (P.type[i] != std::uint8_t(ParticleType::fluid) || double(f.N[i]) < correction.minNeighbours) return L;
     const double* x = P.x.data();
     const double* z = P.z.data();
     const double* V = f.V.data();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
+    double Mxx = 0, Mxz = 0, Mzz = 0;
+    for (int k = 0; k < count; ++k)
     {
-        double Lxx = 1, Lxz = 0, Lzz = 1;
-        if (P.type[i] == std::uint8_t(ParticleType::fluid) && double(f.N[i]) >= correction.minNeighbours)
-        {
-            double Mxx = 0, Mxz = 0, Mzz = 0;
-            const double* Fi = f.pairGradFactor.data() + nl.offset(i);
-            for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp, ++Fi)
-            {
-                const std::uint32_t j = *jp;
-                const double ex = x[i] - x[j], ez = z[i] - z[j];
-                const double s = -V[j] * *Fi;
-                Mxx += s * ex * ex;
-                Mxz += s * ex * ez;
-                Mzz += s * ez * ez;
-            }
-            const double det = Mxx * Mzz - Mxz * Mxz;
-            if (det > correction.minDeterminant)
-            {
-                Lxx = Mzz / det;
-                Lxz = -Mxz / det;
-                Lzz = Mxx / det;
-            }
-        }
-        f.Lxx[i] = Lxx; f.Lxz[i] = Lxz; f.Lzz[i] = Lzz;
+        const std::uint32_t j = js[k];
+        const double ex = x[i] - x[j], ez = z[i] - z[j];
+        const double s = -V[j] * F[k];
+        Mxx += s * ex * ex;
+        Mxz += s * ex * ez;
+        Mzz += s * ez * ez;
     }
+    const double det = Mxx * Mzz - Mxz * Mxz;
+    if (det > correction.minDeterminant)
+    {
+        L.xx = Mzz / det;
+        L.xz = -Mxz / det;
+        L.zz = Mxx / det;
+    }
+    return L;
+}
+
+// L_i of every particle (the force pass computes each where it uses it; this is for
+// inspecting them).
+template<class Kernel>
+std::vector<CorrectionMatrix> correctionMatrices(const Kernel& kernel, const BonetLokCorrection& correction,
+                                                 const NeighbourList& nl, const ParticleSet& P, const SphFields& f)
+{
+    std::vector<CorrectionMatrix> L(P.size());
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        std::uint32_t js[NeighbourList::maxNeighbours];
+        double F[NeighbourList::maxNeighbours];
+        const int count = nl.gather(i, js);
+        gradientFactors(kernel, P.x.data(), P.z.data(), i, js, count, F);
+        L[i] = correctionMatrix(correction, P, f, i, js, F, count);
+    }
+    return L;
 }
 
 // Continuity and momentum (physics.md eqs. 10-13):
 //   drho_i/dt = sum_j m_j v_ij . grad~_i W_ij
 //   dv_i/dt   = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad~_i W_ij + g
-// with grad~ = L_i grad when the correction is on. Fluid particles get both; boundary
-// particles of the dynamic wall treatment get the continuity equation only.
-template<class Kernel, class Correction, class Viscosity, class Diffusion>
+// with grad~ = L_i grad when the correction is on (L_i computed here, from the same
+// gradient factors). Fluid particles get both; boundary particles of the dynamic wall
+// treatment get the continuity equation only.
+template<class GradientFactors = ComputedGradientFactors, class Kernel, class Correction, class Viscosity,
+         class Diffusion>
 void forces(const Kernel& kernel, const Correction& correction, const Viscosity& viscosity,
             const Diffusion& diffusion, const NeighbourList& nl, const ParticleSet& P, SphFields& f,
             double gx, double gz, bool boundaryContinuity)
@@ -133,17 +169,22 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
     // One neighbour loop, instantiated for fluid particles (continuity and momentum)
     // and for boundary particles (continuity only), so the pair loop has no type test.
     const auto interact = [&]<bool Fluid>(std::size_t i) {
-        double Lxx = 1, Lxz = 0, Lzz = 1;
-        if constexpr (Correction::enabled) { Lxx = f.Lxx[i]; Lxz = f.Lxz[i]; Lzz = f.Lzz[i]; }
-        const double* Fi = f.pairGradFactor.data() + nl.offset(i);
+        std::uint32_t js[NeighbourList::maxNeighbours];
+        const int count = nl.gather(i, js);
+        double computedF[GradientFactors::cached ? 1 : NeighbourList::maxNeighbours];
+        const double* Fs = computedF;
+        if constexpr (GradientFactors::cached) Fs = f.pairGradFactor.data() + nl.offset(i);
+        else gradientFactors(kernel, x, z, i, js, count, computedF);
+        CorrectionMatrix L;
+        if constexpr (Correction::enabled) L = correctionMatrix(correction, P, f, i, js, Fs, count);
         double dRho = 0, accX = 0, accZ = 0;
-        for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp, ++Fi)
+        for (int k = 0; k < count; ++k)
         {
-            const std::uint32_t j = *jp;
+            const std::uint32_t j = js[k];
             const double ex = x[i] - x[j], ez = z[i] - z[j];
-            const double F = *Fi;
+            const double F = Fs[k];
             double gX = F * ex, gZ = F * ez;
-            if constexpr (Correction::enabled) applyCorrection(Lxx, Lxz, Lzz, gX, gZ);
+            if constexpr (Correction::enabled) applyCorrection(L.xx, L.xz, L.zz, gX, gZ);
 
             dRho += m[j] * ((u[i] - u[j]) * gX + (w[i] - w[j]) * gZ);
             if constexpr (Fluid)

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "cellList.H"
+#include "neighbourList.H"
 #include "particleSet.H"
 #include "sphFields.H"
 
@@ -31,9 +31,11 @@ inline void shiftParticles(const NeighbourList& nl, ParticleSet& P, SphFields& f
         {
             double sumR = 0;
             int count = 0;
-            for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp)
+            std::uint32_t js[NeighbourList::maxNeighbours];
+            const int neighbours = nl.gather(i, js);
+            for (int k = 0; k < neighbours; ++k)
             {
-                const std::uint32_t j = *jp;
+                const std::uint32_t j = js[k];
                 const double ex = x[i] - x[j], ez = z[i] - z[j];
                 const double r2 = ex * ex + ez * ez;
                 if (r2 >= support2 || r2 == 0) continue;

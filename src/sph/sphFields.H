@@ -13,7 +13,6 @@ struct SphFields
     std::vector<std::uint32_t> N;        // particles within the support, self included
     std::vector<std::uint8_t> freeSurface;
     std::vector<double> rhoFiltered;     // Shepard-filtered density (eq. 15)
-    std::vector<double> Lxx, Lxz, Lzz;   // kernel gradient correction (eq. 14)
     std::vector<double> ax, az;          // dv/dt (eq. 11)
     std::vector<double> drhodt;          // drho/dt (eq. 10)
     std::vector<double> c;               // local sound speed, when the viscosity needs it
@@ -22,12 +21,12 @@ struct SphFields
     std::vector<double> uOld, wOld, rhoOld;   // state at t^n, kept through the step (eq. 18)
     std::vector<double> scratchX, scratchZ;   // corrections computed before they are applied
     std::vector<double> pOverRho2;            // p / rho^2, once per particle for the pair loop
-    std::vector<double> pairGradFactor;       // (dW/dr)/r of every pair of the neighbour list
-                                              // (same layout), from the kernel-sum pass
+    std::vector<double> pairGradFactor;       // (dW/dr)/r of every pair, in the neighbour list's
+                                              // order, when the gradient factors are cached
 
     void resize(std::size_t n)
     {
-        for (auto* a : {&V, &rhoFiltered, &Lxx, &Lxz, &Lzz, &ax, &az, &drhodt, &c, &uVisc, &wVisc, &uOld, &wOld,
+        for (auto* a : {&V, &rhoFiltered, &ax, &az, &drhodt, &c, &uVisc, &wVisc, &uOld, &wOld,
                         &rhoOld, &scratchX, &scratchZ, &pOverRho2})
             a->resize(n);
         N.resize(n);

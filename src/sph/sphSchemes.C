@@ -182,6 +182,13 @@ SphSchemes SphSchemes::read(const Dictionary& d)
             sd.error("densityRange", "expected (min max) with 0 < min < 1 < max, as fractions of rho0");
         sd.checkNoUnknownKeys();
     }
+    if (d.found("neighbourList"))
+    {
+        const Dictionary& sd = d.subDict("neighbourList");
+        if (sd.getOrDefault<bool>("cacheGradientFactors", true)) s.gradientFactors = CachedGradientFactors{};
+        else s.gradientFactors = ComputedGradientFactors{};
+        sd.checkNoUnknownKeys();
+    }
     d.checkNoUnknownKeys();
     return s;
 }
@@ -215,7 +222,9 @@ std::string SphSchemes::summary() const
         os << "none";
     os << "\n    wallTreatment                 " << (wallTreatment == WallTreatment::dynamic ? "dynamic" : "adami")
        << "\n    soundSpeed                    " << soundSpeed.coefficient << " x " << soundSpeed.reference
-       << "\n    timeStep                      CFL " << timeStep.CFL << " with c0 + " << timeStep.velocity << "\n";
+       << "\n    timeStep                      CFL " << timeStep.CFL << " with c0 + " << timeStep.velocity
+       << "\n    gradient factors              "
+       << std::visit([](auto c) { return std::string(c.typeName); }, gradientFactors) << "\n";
     return os.str();
 }
 

@@ -18,6 +18,7 @@
 //                                   // flowSpeed needs `speed <m/s>;` (largest expected flow speed, classic coefficient 10)
 //   timeStep        { CFL 0.4; velocity waveCelerity; }                      // velocity: waveCelerity (paper) | maxSpeed
 //   checks          { densityRange (0.8 1.2); }     // a density outside rho0*(min max) stops the run
+//   neighbourList   { cacheGradientFactors yes; }   // no: less than half the memory, slower (gradientFactors.H)
 //
 // Presets: `paper` is every choice of the paper (numberDensity mass, bonetLok, laminar,
 // shepard, neighbourCount 0.65, ozbulut 0.075 dxInMetres, xu 0.04, dynamic walls,
@@ -40,6 +41,7 @@
 #include "densityFilter.H"
 #include "dictionary.H"
 #include "gradientCorrection.H"
+#include "gradientFactors.H"
 #include "kernel.H"
 #include "viscosity.H"
 
@@ -111,6 +113,7 @@ struct SphSchemes
     SoundSpeedScheme soundSpeed;
     TimeStepScheme timeStep;
     double densityMin = 0.8, densityMax = 1.2;
+    GradientFactorChoice gradientFactors = CachedGradientFactors{};
 
     // Reads system/sphSchemes; refuses unknown names and combinations that cannot work.
     static SphSchemes read(const Dictionary& dict);

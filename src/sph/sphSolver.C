@@ -163,10 +163,11 @@ void SphSolver::evaluateRates(bool filterDensity)
     auto t0 = Clock::now();
     const DensityFilterChoice filter = filterDensity ? schemes_.densityFilter : DensityFilterChoice{NoDensityFilter{}};
     nMax_ = std::visit(
-        [&](const auto& kernel, auto flt) {
-            return pairPasses::kernelSums<std::decay_t<decltype(kernel)>, decltype(flt)>(kernel, neighbours_, P_, f_);
+        [&](const auto& kernel, auto flt, auto factors) {
+            return pairPasses::kernelSums<std::decay_t<decltype(kernel)>, decltype(flt), decltype(factors)>(
+                kernel, neighbours_, P_, f_);
         },
-        kernel_, filter);
+        kernel_, filter, schemes_.gradientFactors);
     const bool dynamicWalls = schemes_.wallTreatment == WallTreatment::dynamic;
     if (filterDensity && std::holds_alternative<ShepardDensityFilter>(schemes_.densityFilter))
     {
@@ -210,16 +211,13 @@ void SphSolver::evaluateRates(bool filterDensity)
 
     t0 = Clock::now();
     if (auto* c = std::get_if<BonetLokCorrection>(&schemes_.gradientCorrection))
-    {
         c->minNeighbours = c->fullSupportFraction * double(nMax_);
-        std::visit([&](const auto& kernel) { pairPasses::correctionMatrices(kernel, *c, neighbours_, P_, f_); }, kernel_);
-    }
     std::visit(
-        [&](const auto& kernel, const auto& correction, const auto& viscosity, const auto& diffusion) {
-            pairPasses::forces(kernel, correction, viscosity, diffusion, neighbours_, P_, f_, props_.gx, props_.gz,
-                               dynamicWalls);
+        [&](const auto& kernel, const auto& correction, const auto& viscosity, const auto& diffusion, auto factors) {
+            pairPasses::forces<decltype(factors)>(kernel, correction, viscosity, diffusion, neighbours_, P_, f_,
+                                                  props_.gx, props_.gz, dynamicWalls);
         },
-        kernel_, schemes_.gradientCorrection, viscosity_, schemes_.densityDiffusion);
+        kernel_, schemes_.gradientCorrection, viscosity_, schemes_.densityDiffusion, schemes_.gradientFactors);
     addTime(forces, t0);
 }
 

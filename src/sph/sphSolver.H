@@ -13,6 +13,7 @@
 #include "bodyMotion.H"
 #include "cellList.H"
 #include "equationOfState.H"
+#include "neighbourList.H"
 #include "particleSet.H"
 #include "sphFields.H"
 #include "sphSchemes.H"

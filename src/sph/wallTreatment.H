@@ -14,8 +14,8 @@
 
 #include <cmath>
 
-#include "cellList.H"
 #include "equationOfState.H"
+#include "neighbourList.H"
 #include "particleSet.H"
 #include "sphFields.H"
 
@@ -34,9 +34,11 @@ void extrapolateWallPressure(const Kernel& kernel, const NeighbourList& nl, Part
     {
         if (P.type[i] == std::uint8_t(ParticleType::fluid)) continue;
         double sumW = 0, sumPW = 0, sumRhoRx = 0, sumRhoRz = 0, sumUW = 0, sumWW = 0;
-        for (const std::uint32_t* jp = nl.begin(i); jp != nl.end(i); ++jp)
+        std::uint32_t js[NeighbourList::maxNeighbours];
+        const int count = nl.gather(i, js);
+        for (int k = 0; k < count; ++k)
         {
-            const std::uint32_t j = *jp;
+            const std::uint32_t j = js[k];
             if (P.type[j] != std::uint8_t(ParticleType::fluid)) continue;
             const double ex = x[i] - x[j], ez = z[i] - z[j];
             const double W = kernel.W(std::sqrt(ex * ex + ez * ez));

@@ -1,6 +1,7 @@
-// Cell list and neighbour list (cellList.H): the neighbour lists equal a brute-force
-// search, sortByCell is a stable permutation that keeps every array with its particle,
-// and the stride grows when a particle has more neighbours than it holds.
+// Cell list and neighbour list (cellList.H, neighbourList.H): the neighbour lists equal a
+// brute-force search (in ascending order, as the passes rely on), sortByCell is a stable
+// permutation that keeps every array with its particle, crowded particles keep all their
+// neighbours, and a pile-up beyond the passes' buffers is an error, not a cut list.
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "cellList.H"
+#include "neighbourList.H"
 
 using namespace swf;
 
@@ -58,9 +60,10 @@ void expectSameAsBruteForce(const NeighbourList& nl, const ParticleSet& P, doubl
     std::size_t pairs = 0;
     for (std::size_t i = 0; i < P.size(); ++i)
     {
-        std::vector<std::uint32_t> got(nl.begin(i), nl.end(i));
-        std::sort(got.begin(), got.end());
-        EXPECT_TRUE(std::adjacent_find(got.begin(), got.end()) == got.end()) << what << ": duplicate neighbour of " << i;
+        std::vector<std::uint32_t> got(NeighbourList::maxNeighbours);
+        got.resize(std::size_t(nl.gather(i, got.data())));
+        // bruteForce lists j in ascending order: so must the list (the passes' sums
+        // follow it, and restarts rely on a fixed order).
         const auto expect = bruteForce(P, i, radius);
         EXPECT_EQ(got, expect) << what << ": particle " << i;
         EXPECT_EQ(nl.count(i), expect.size());
@@ -176,11 +179,34 @@ TEST(CellList, crowdedParticlesKeepAllTheirNeighbours)
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         most = std::max(most, nl.count(i));
-        EXPECT_EQ(nl.offset(i), total);    // rows follow each other without gaps
         total += nl.count(i);
     }
     EXPECT_GE(most, 299u);
+    EXPECT_EQ(nl.mostNeighbours(), most);
     EXPECT_EQ(nl.pairs(), total);
     // Nothing was cut off.
     expectSameAsBruteForce(nl, P, 0.01, "crowded");
+}
+
+TEST(CellList, pileUpBeyondTheBuffersIsAnError)
+{
+    // 1,100 particles within a radius of each other: more neighbours than the passes'
+    // buffers hold. The build must refuse (naming the particle), not cut the list.
+    ParticleSet P;
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> C(0.0, 0.003);
+    for (int i = 0; i < NeighbourList::maxNeighbours + 76; ++i) P.add(0.5 + C(gen), 0.5 + C(gen), ParticleType::fluid);
+    CellList cells;
+    cells.sortByCell(P, 0.01);
+    NeighbourList nl;
+    EXPECT_THROW(
+        {
+            try { nl.build(cells, P, 0.01); }
+            catch (const std::exception& e)
+            {
+                EXPECT_NE(std::string(e.what()).find("neighbours within"), std::string::npos) << e.what();
+                throw;
+            }
+        },
+        std::exception);
 }

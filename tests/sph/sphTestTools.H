@@ -7,6 +7,7 @@
 #include <random>
 
 #include "cellList.H"
+#include "neighbourList.H"
 #include "particleSet.H"
 #include "sphFields.H"
 

@@ -35,21 +35,24 @@ bool fullSupport(const ParticleSet& P, std::size_t i, double support)
 
 struct Gradient { double x = 0, z = 0; };
 
-// sum_j V_j (A_j - A_i) grad_i W_ij, optionally multiplied by L_i.
-Gradient gradientOf(const QuinticKernel& k, const Neighbourhood& nb, const ParticleSet& P, std::size_t i, bool corrected)
+// sum_j V_j (A_j - A_i) grad_i W_ij, multiplied by L_i when given.
+Gradient gradientOf(const QuinticKernel& k, const Neighbourhood& nb, const ParticleSet& P, std::size_t i,
+                    const CorrectionMatrix* L = nullptr)
 {
     Gradient g;
     const double Ai = field(P.x[i], P.z[i]);
-    for (const std::uint32_t* jp = nb.nl.begin(i); jp != nb.nl.end(i); ++jp)
+    std::uint32_t js[NeighbourList::maxNeighbours];
+    const int count = nb.nl.gather(i, js);
+    for (int m = 0; m < count; ++m)
     {
-        const std::uint32_t j = *jp;
+        const std::uint32_t j = js[m];
         const double ex = P.x[i] - P.x[j], ez = P.z[i] - P.z[j];
         const double F = k.gradFactor(std::sqrt(ex * ex + ez * ez));
         const double dA = field(P.x[j], P.z[j]) - Ai;
         g.x += nb.f.V[j] * dA * F * ex;
         g.z += nb.f.V[j] * dA * F * ez;
     }
-    if (corrected) applyCorrection(nb.f.Lxx[i], nb.f.Lxz[i], nb.f.Lzz[i], g.x, g.z);
+    if (L) applyCorrection(L->xx, L->xz, L->zz, g.x, g.z);
     return g;
 }
 
@@ -59,9 +62,11 @@ double relativeError(const Gradient& g) { return std::hypot(g.x - b, g.z - c) / 
 double bracketDeterminant(const QuinticKernel& k, const Neighbourhood& nb, const ParticleSet& P, std::size_t i)
 {
     double Mxx = 0, Mxz = 0, Mzz = 0;
-    for (const std::uint32_t* jp = nb.nl.begin(i); jp != nb.nl.end(i); ++jp)
+    std::uint32_t js[NeighbourList::maxNeighbours];
+    const int count = nb.nl.gather(i, js);
+    for (int m = 0; m < count; ++m)
     {
-        const std::uint32_t j = *jp;
+        const std::uint32_t j = js[m];
         const double ex = P.x[i] - P.x[j], ez = P.z[i] - P.z[j];
         const double s = -nb.f.V[j] * k.gradFactor(std::sqrt(ex * ex + ez * ez));
         Mxx += s * ex * ex; Mxz += s * ex * ez; Mzz += s * ez * ez;
@@ -69,7 +74,7 @@ double bracketDeterminant(const QuinticKernel& k, const Neighbourhood& nb, const
     return Mxx * Mzz - Mxz * Mxz;
 }
 
-bool isIdentity(const SphFields& f, std::size_t i) { return f.Lxx[i] == 1 && f.Lxz[i] == 0 && f.Lzz[i] == 1; }
+bool isIdentity(const CorrectionMatrix& L) { return L.xx == 1 && L.xz == 0 && L.zz == 1; }
 
 struct Block
 {
@@ -89,10 +94,8 @@ struct Block
         nb.build(P, kernel.support());
         nMax = pairPasses::kernelSums<QuinticKernel, NoDensityFilter>(kernel, nb.nl, P, nb.f);
     }
-    void correct(BonetLokCorrection corr)
-    {
-        pairPasses::correctionMatrices(kernel, corr, nb.nl, P, nb.f);
-    }
+    std::vector<CorrectionMatrix> L;
+    void correct(BonetLokCorrection corr) { L = pairPasses::correctionMatrices(kernel, corr, nb.nl, P, nb.f); }
     // As the solver sets it (sphSolver.C): the guard's count from the largest N.
     BonetLokCorrection solverCorrection() const
     {
@@ -112,18 +115,18 @@ TEST(GradientCorrection, linearFieldGradientIsExact)
     double worstCorrected = 0, worstUncorrected = 0;
     for (std::size_t i = 0; i < B.P.size(); ++i)
     {
-        if (isIdentity(B.nb.f, i)) { EXPECT_FALSE(fullSupport(B.P, i, B.kernel.support())); continue; }
+        if (isIdentity(B.L[i])) { EXPECT_FALSE(fullSupport(B.P, i, B.kernel.support())); continue; }
         ++corrected;
         // L_i M_i = I to round-off: the corrected gradient of a linear field is exact for
         // every particle whose correction is on (truncated supports included). The sums
         // round at ~1e-16 of terms ~1, times cond(M) ~ 1-10 near the edges; 1e-10 leaves
         // a wide margin and is 1e7 below the uncorrected error.
-        const double eCorr = relativeError(gradientOf(B.kernel, B.nb, B.P, i, true));
+        const double eCorr = relativeError(gradientOf(B.kernel, B.nb, B.P, i, &B.L[i]));
         EXPECT_LT(eCorr, 1e-10) << "particle at (" << B.P.x[i] / dx << ", " << B.P.z[i] / dx << ") dx";
         worstCorrected = std::max(worstCorrected, eCorr);
         if (!fullSupport(B.P, i, B.kernel.support())) continue;
         ++interior;
-        const double eRaw = relativeError(gradientOf(B.kernel, B.nb, B.P, i, false));
+        const double eRaw = relativeError(gradientOf(B.kernel, B.nb, B.P, i));
         worstUncorrected = std::max(worstUncorrected, eRaw);
         uncorrectedOff += eRaw > 1e-3;
     }
@@ -153,7 +156,7 @@ TEST(GradientCorrection, fewNeighboursGetIdentity)
     for (std::size_t i = 0; i < B.P.size(); ++i)
     {
         const bool few = double(B.nb.f.N[i]) < corr.minNeighbours;
-        EXPECT_EQ(isIdentity(B.nb.f, i), few) << "N = " << B.nb.f.N[i] << ", limit " << corr.minNeighbours;
+        EXPECT_EQ(isIdentity(B.L[i]), few) << "N = " << B.nb.f.N[i] << ", limit " << corr.minNeighbours;
         if (few)
         {
             ++guarded;
@@ -181,18 +184,18 @@ TEST(GradientCorrection, illConditionedBracketGetsIdentity)
     {
         const double det = bracketDeterminant(B.kernel, B.nb, B.P, i);
         if (std::abs(det - corr.minDeterminant) < 1e-9) continue;   // too close to call
-        EXPECT_EQ(isIdentity(B.nb.f, i), det <= corr.minDeterminant) << "det " << det;
+        EXPECT_EQ(isIdentity(B.L[i]), det <= corr.minDeterminant) << "det " << det;
         (det <= corr.minDeterminant ? guarded : corrected)++;
     }
     EXPECT_GT(guarded, 3);           // the jet's particles beyond the block's reach
     EXPECT_GT(corrected, 0);
     for (std::size_t i = 0; i < B.P.size(); ++i)
-        EXPECT_TRUE(std::isfinite(B.nb.f.Lxx[i]) && std::isfinite(B.nb.f.Lxz[i]) && std::isfinite(B.nb.f.Lzz[i]));
+        EXPECT_TRUE(std::isfinite(B.L[i].xx) && std::isfinite(B.L[i].xz) && std::isfinite(B.L[i].zz));
 
     // An impossible limit turns every correction off.
     corr.minDeterminant = 1e300;
     B.correct(corr);
-    for (std::size_t i = 0; i < B.P.size(); ++i) EXPECT_TRUE(isIdentity(B.nb.f, i));
+    for (std::size_t i = 0; i < B.P.size(); ++i) EXPECT_TRUE(isIdentity(B.L[i]));
 }
 
 TEST(GradientCorrection, boundaryParticlesGetIdentity)
@@ -207,12 +210,12 @@ TEST(GradientCorrection, boundaryParticlesGetIdentity)
         if (B.P.type[i] != std::uint8_t(ParticleType::fluid))
         {
             ++walls;
-            EXPECT_TRUE(isIdentity(B.nb.f, i));
+            EXPECT_TRUE(isIdentity(B.L[i]));
         }
         else if (fullSupport(B.P, i, B.kernel.support()))
         {
-            EXPECT_FALSE(isIdentity(B.nb.f, i));
-            EXPECT_LT(relativeError(gradientOf(B.kernel, B.nb, B.P, i, true)), 1e-10);   // as above
+            EXPECT_FALSE(isIdentity(B.L[i]));
+            EXPECT_LT(relativeError(gradientOf(B.kernel, B.nb, B.P, i, &B.L[i])), 1e-10);   // as above
         }
     }
     EXPECT_EQ(walls, 4 * nx);

@@ -115,6 +115,7 @@ TEST(SphSchemes, everySubDictionaryRefusesUnknownKeywords)
         "soundSpeed { reference waveCelerity; coeficient 40; }",
         "timeStep { CFL 0.4; CLF 0.3; }",
         "checks { densityRange (0.8 1.2); densitRange (0.9 1.1); }",
+        "neighbourList { cacheGradientFactors no; cacheGradientFactor yes; }",
     };
     for (const char* entry : entries)
     {
@@ -141,4 +142,12 @@ TEST(SphSchemes, freeSurfaceCorrectionNeedsDetection)
                       "freeSurfaceVelocityCorrection { type none; }\n"
                       "shifting { type xu; shiftFreeSurface yes; }\n"),
               "");
+}
+
+TEST(SphSchemes, gradientFactorStorage)
+{
+    EXPECT_TRUE(std::holds_alternative<CachedGradientFactors>(read("preset paper;\n").gradientFactors));
+    EXPECT_TRUE(std::holds_alternative<ComputedGradientFactors>(
+        read("neighbourList { cacheGradientFactors no; }\n").gradientFactors));
+    EXPECT_TRUE(has(errorOf("neighbourList { cacheGradientFactors maybe; }\n"), "cacheGradientFactors"));
 }
