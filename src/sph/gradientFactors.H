@@ -7,8 +7,9 @@
 // yes: the kernel-sum pass, which needs r_ij anyway, stores F_ij for every pair of the
 //      neighbour list (8 B per pair: about 440 B per particle at the 4.3 dx radius of
 //      both presets) and the force pass reads it.
-// no:  the force pass computes F_ij again; nothing is stored per pair. About 20-35 %
-//      more time per step, less than half the memory (README, "Speed: the paper's case").
+// no:  the force pass computes F_ij again; nothing is stored per pair. About 15-20 %
+//      more time per step on the paper's case, less than half the memory: 380 against
+//      825 B per particle at 1 M particles (README, "Speed: the paper's case").
 
 #include <variant>
 
