@@ -38,14 +38,18 @@ void NeighbourList::build(const CellList& cells, const ParticleSet& particles, d
         });
     };
 
-    // Count: the cell of each particle, its neighbours per row, the widest row range.
-    std::uint32_t widestRow = 0, most = 0;
+    // The widest candidate range of a row, over the cells (it sets the offsets' width).
+    std::uint32_t widestRow = 0;
+    for (std::uint32_t c = 0; c + 1 < std::uint32_t(cellStart_.size()); ++c)
+        forEachRow(c, [&](std::uint32_t j0, std::uint32_t j1) { widestRow = std::max(widestRow, j1 - j0); });
+
+    // Count: the cell of each particle and its neighbours per row.
+    std::uint32_t most = 0;
     pairStart_[0] = 0;
-#pragma omp parallel for schedule(static) reduction(max : widestRow, most)
+#pragma omp parallel for schedule(static) reduction(max : most)
     for (std::size_t i = 0; i < n; ++i)
     {
         cell_[i] = std::uint32_t(cells.cellOf(x[i], z[i]));
-        forEachRow(cell_[i], [&](std::uint32_t j0, std::uint32_t j1) { widestRow = std::max(widestRow, j1 - j0); });
         std::uint16_t* rowCount = rowCounts_.data() + i * std::size_t(rowsPerParticle_);
         std::fill(rowCount, rowCount + rowsPerParticle_, std::uint16_t(0));
         std::uint32_t found = 0;

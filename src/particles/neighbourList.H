@@ -50,35 +50,39 @@ public:
     std::size_t bytes() const;                                  // memory held
 
 private:
+    // The rows of cells within reach of cell c, [z0, z1], and the cells of each row
+    // within reach, [x0, x1] (cell cz*nx + cx); forEachRow and decode share it.
+    struct Reach { int z0, z1, x0, x1; };
+    Reach reachOf(std::uint32_t c) const
+    {
+        const int cx = int(c % std::uint32_t(nx_)), cz = int(c / std::uint32_t(nx_));
+        return {cz > reach_ ? cz - reach_ : 0, cz + reach_ < nz_ ? cz + reach_ : nz_ - 1,
+                cx > reach_ ? cx - reach_ : 0, cx + reach_ < nx_ ? cx + reach_ : nx_ - 1};
+    }
+    std::size_t cellAt(int cx, int cz) const { return std::size_t(cz) * std::size_t(nx_) + std::size_t(cx); }
+
     // Calls row(j0, j1) for the candidate range of each row of cells within reach of
     // cell c, in ascending order of j.
     template<class Row>
     void forEachRow(std::uint32_t c, Row&& row) const
     {
-        const int cx = int(c % std::uint32_t(nx_)), cz = int(c / std::uint32_t(nx_));
-        const int a0 = cx > reach_ ? cx - reach_ : 0, a1 = cx + reach_ < nx_ ? cx + reach_ : nx_ - 1;
-        const int b0 = cz > reach_ ? cz - reach_ : 0, b1 = cz + reach_ < nz_ ? cz + reach_ : nz_ - 1;
-        for (int b = b0; b <= b1; ++b)
-            row(cellStart_[std::size_t(b) * std::size_t(nx_) + std::size_t(a0)],
-                cellStart_[std::size_t(b) * std::size_t(nx_) + std::size_t(a1) + 1]);
+        const Reach r = reachOf(c);
+        for (int cz = r.z0; cz <= r.z1; ++cz) row(cellStart_[cellAt(r.x0, cz)], cellStart_[cellAt(r.x1, cz) + 1]);
     }
 
     template<class Offset>
     int decode(std::size_t i, const Offset* __restrict offsets, std::uint32_t* __restrict out) const
     {
-        // forEachRow's ranges, written out with restrict pointers: Offset may be a byte
-        // type, which could alias anything, and the copy loop must vectorise.
+        // forEachRow's ranges, over restrict pointers: Offset may be a byte type, which
+        // could alias anything, and the copy loop must vectorise.
         const std::uint16_t* __restrict rowCount = rowCounts_.data() + i * std::size_t(rowsPerParticle_);
         const Offset* __restrict off = offsets + pairStart_[i];
         const std::uint32_t* __restrict start = cellStart_.data();
-        const std::uint32_t c = cell_[i];
-        const int cx = int(c % std::uint32_t(nx_)), cz = int(c / std::uint32_t(nx_));
-        const int a0 = cx > reach_ ? cx - reach_ : 0;
-        const int b0 = cz > reach_ ? cz - reach_ : 0, b1 = cz + reach_ < nz_ ? cz + reach_ : nz_ - 1;
+        const Reach r = reachOf(cell_[i]);
         int k = 0;
-        for (int b = b0; b <= b1; ++b)
+        for (int cz = r.z0; cz <= r.z1; ++cz)
         {
-            const std::uint32_t j0 = start[std::size_t(b) * std::size_t(nx_) + std::size_t(a0)];
+            const std::uint32_t j0 = start[cellAt(r.x0, cz)];
             const int m = *rowCount++;
             // Whole chunks, a few entries past the row's end (overwritten by the next row,
             // or beyond the count): fixed-length loops that compile to a few vector moves.

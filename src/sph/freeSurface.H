@@ -46,13 +46,15 @@ void correctFreeSurfaceVelocity(const Kernel& kernel, const NeighbourList& nl, P
         {
             std::uint32_t js[NeighbourList::maxNeighbours];
             const int count = nl.gather(i, js);
+            const double xi = x[i], zi = z[i], ui = u[i], wi = w[i];
+#pragma omp simd reduction(+ : du, dw)
             for (int k = 0; k < count; ++k)
             {
                 const std::uint32_t j = js[k];
-                const double ex = x[i] - x[j], ez = z[i] - z[j];
+                const double ex = xi - x[j], ez = zi - z[j];
                 const double W = kernel.W(std::sqrt(ex * ex + ez * ez));
-                du += (u[j] - u[i]) * W;
-                dw += (w[j] - w[i]) * W;
+                du += (u[j] - ui) * W;
+                dw += (w[j] - wi) * W;
             }
             // sum_j W_ij, self included, is 1/V_i.
             du *= f.V[i];

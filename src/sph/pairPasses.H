@@ -10,6 +10,7 @@
 // read by the force pass, or computed again there (gradientFactors.H).
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "densityDiffusion.H"
@@ -158,9 +159,12 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
     const double* rho = P.rho.data();
     const double* m = P.mass.data();
     const double* V = f.V.data();
-    const double* uv = f.uVisc.data();
-    const double* wv = f.wVisc.data();
+    // The velocity the viscous term sees: the walls' ghost velocity where there is one.
+    const double* uv = f.uVisc.empty() ? u : f.uVisc.data();
+    const double* wv = f.wVisc.empty() ? w : f.wVisc.data();
     const double* c = f.c.data();
+    if constexpr (Viscosity::needsSoundSpeed)
+        if (f.c.size() != n) throw std::logic_error("forces: the viscosity needs sound speeds, SphFields has none");
     const std::uint8_t* type = P.type.data();
     double* pOverRho2 = f.pOverRho2.data();
 #pragma omp parallel for schedule(static)

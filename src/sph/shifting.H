@@ -33,16 +33,20 @@ inline void shiftParticles(const NeighbourList& nl, ParticleSet& P, SphFields& f
             int count = 0;
             std::uint32_t js[NeighbourList::maxNeighbours];
             const int neighbours = nl.gather(i, js);
+            const double xi = x[i], zi = z[i];
+            // Pairs outside the support (or coincident) are masked, not skipped, so that
+            // the loop vectorises.
+#pragma omp simd reduction(+ : sumR, count, sx, sz)
             for (int k = 0; k < neighbours; ++k)
             {
                 const std::uint32_t j = js[k];
-                const double ex = x[i] - x[j], ez = z[i] - z[j];
+                const double ex = xi - x[j], ez = zi - z[j];
                 const double r2 = ex * ex + ez * ez;
-                if (r2 >= support2 || r2 == 0) continue;
+                const bool inside = r2 < support2 && r2 > 0;
                 const double r = std::sqrt(r2);
-                sumR += r;
-                ++count;
-                const double inv3 = 1.0 / (r2 * r);
+                const double inv3 = inside ? 1.0 / (r2 * r + (inside ? 0.0 : 1.0)) : 0.0;
+                sumR += inside ? r : 0.0;
+                count += inside;
                 sx += ex * inv3;
                 sz += ez * inv3;
             }

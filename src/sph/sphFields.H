@@ -16,19 +16,23 @@ struct SphFields
     std::vector<double> ax, az;          // dv/dt (eq. 11)
     std::vector<double> drhodt;          // drho/dt (eq. 10)
     std::vector<double> c;               // local sound speed, when the viscosity needs it
-    std::vector<double> uVisc, wVisc;    // velocity a neighbour shows the viscous term
-                                         // (the ghost velocity of an Adami wall; else u, w)
+    std::vector<double> uVisc, wVisc;    // velocity a neighbour shows the viscous term: the
+                                         // ghost velocity of an Adami wall (empty without
+                                         // Adami walls: the pair loops then read u, w)
     std::vector<double> uOld, wOld, rhoOld;   // state at t^n, kept through the step (eq. 18)
     std::vector<double> scratchX, scratchZ;   // corrections computed before they are applied
     std::vector<double> pOverRho2;            // p / rho^2, once per particle for the pair loop
     std::vector<double> pairGradFactor;       // (dW/dr)/r of every pair, in the neighbour list's
                                               // order, when the gradient factors are cached
 
-    void resize(std::size_t n)
+    // The arrays of every scheme, and those that only some use: ghost velocities (Adami
+    // walls) and sound speeds (artificial viscosity), 24 B per particle left out otherwise.
+    void resize(std::size_t n, bool ghostVelocities = false, bool soundSpeeds = false)
     {
-        for (auto* a : {&V, &rhoFiltered, &ax, &az, &drhodt, &c, &uVisc, &wVisc, &uOld, &wOld,
-                        &rhoOld, &scratchX, &scratchZ, &pOverRho2})
+        for (auto* a : {&V, &rhoFiltered, &ax, &az, &drhodt, &uOld, &wOld, &rhoOld, &scratchX, &scratchZ, &pOverRho2})
             a->resize(n);
+        for (auto* a : {&uVisc, &wVisc}) a->resize(ghostVelocities ? n : 0);
+        c.resize(soundSpeeds ? n : 0);
         N.resize(n);
         freeSurface.resize(n);
     }

@@ -55,7 +55,8 @@ SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const Ph
         dd->gOverB = props_.rho0 * std::hypot(props_.gx, props_.gz) / eos_.B;
         dd->invGamma = 1.0 / eos_.gamma;
     }
-    f_.resize(P_.size());
+    f_.resize(P_.size(), schemes_.wallTreatment != WallTreatment::dynamic,
+              std::visit([](const auto& v) { return std::decay_t<decltype(v)>::needsSoundSpeed; }, viscosity_));
 
     // The domain: the boundary particles' box, with room above for splashes.
     double xmin = 1e300, xmax = -1e300, zmin = 1e300, zmax = -1e300;
@@ -182,10 +183,10 @@ void SphSolver::evaluateRates(bool filterDensity)
     t0 = Clock::now();
     updateMass();
     updatePressure();
-    std::copy(P_.u.begin(), P_.u.end(), f_.uVisc.begin());
-    std::copy(P_.w.begin(), P_.w.end(), f_.wVisc.begin());
     if (!dynamicWalls)
     {
+        std::copy(P_.u.begin(), P_.u.end(), f_.uVisc.begin());
+        std::copy(P_.w.begin(), P_.w.end(), f_.wVisc.begin());
         const auto bodyAcceleration = [&](std::size_t i, double& ax, double& az) {
             ax = az = 0;
             for (const auto& b : bodies_)

@@ -38,8 +38,9 @@ struct LaminarViscosity
     static constexpr bool needsSoundSpeed = false;
     double nu = 1e-6, eta2 = 0;    // eta2 = 0.01 h^2
 
-    // 16 mu_i mu_j / (rho_i rho_j (mu_i + mu_j)) with mu = rho nu equals 16 nu / (rho_i + rho_j).
-    double Pi(const PairState& s) const { return -16.0 * nu / (s.rhoI + s.rhoJ) * s.vr / (s.r2 + eta2); }
+    // 16 mu_i mu_j / (rho_i rho_j (mu_i + mu_j)) with mu = rho nu equals 16 nu / (rho_i + rho_j);
+    // one division per pair (a division costs as much as the rest of the term).
+    double Pi(const PairState& s) const { return -16.0 * nu * s.vr / ((s.rhoI + s.rhoJ) * (s.r2 + eta2)); }
 };
 
 struct ArtificialViscosity

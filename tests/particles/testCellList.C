@@ -19,8 +19,8 @@ using namespace swf;
 namespace {
 
 // Random particles in a 1 x 0.4 box, with a denser clump and some exact duplicates of
-// lattice coordinates (points on cell faces).
-ParticleSet randomParticles(std::size_t n, unsigned seed)
+// lattice coordinates (points on cell faces); `tall` swaps x and z (a 0.4 x 1 box).
+ParticleSet randomParticles(std::size_t n, unsigned seed, bool tall = false)
 {
     ParticleSet P;
     std::mt19937 gen(seed);
@@ -30,6 +30,7 @@ ParticleSet randomParticles(std::size_t n, unsigned seed)
         double x = U(gen), z = V(gen);
         if (i % 7 == 0) { x = C(gen); z = C(gen) - 0.3; }
         if (i % 11 == 0) { x = 0.01 * std::round(x * 100); z = 0.01 * std::round(z * 100); }
+        if (tall) std::swap(x, z);
         const auto t = i % 3 == 0 ? ParticleType::wall : ParticleType::fluid;
         P.add(x, z, t, i % 5 == 0 ? 0 : -1);
         P.u[i] = x + 10;      // arrays that must travel with their particle
@@ -78,14 +79,16 @@ TEST(CellList, neighbourListEqualsBruteForce)
 {
     const double radius = 0.03;
     // Cells equal to the radius (the solver's choice), smaller (reach 2 or 3 cells) and larger.
+    // A wide box (long rows of cells) and a tall one (short rows).
+    for (bool tall : {false, true})
     for (double cellOverRadius : {1.0, 0.5, 0.37, 1.7})
     {
-        ParticleSet P = randomParticles(3000, 42);
+        ParticleSet P = randomParticles(3000, 42, tall);
         CellList cells;
         cells.sortByCell(P, cellOverRadius * radius);
         NeighbourList nl;
         nl.build(cells, P, radius);
-        expectSameAsBruteForce(nl, P, radius, "cell/radius " + std::to_string(cellOverRadius));
+        expectSameAsBruteForce(nl, P, radius, (tall ? "tall, cell/radius " : "wide, cell/radius ") + std::to_string(cellOverRadius));
         std::size_t most = 0;
         for (std::size_t i = 0; i < P.size(); ++i) most = std::max<std::size_t>(most, nl.count(i));
         EXPECT_GT(most, 10u);    // the test did see crowded neighbourhoods
