@@ -6,6 +6,7 @@ function(swf_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)    # testTools.H
   target_compile_definitions(${name} PRIVATE
     SWF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SWF_BINARY_DIR="${PROJECT_BINARY_DIR}")

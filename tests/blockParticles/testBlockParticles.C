@@ -18,42 +18,21 @@
 #include <unistd.h>
 
 #include "particleIO.H"
+#include "testTools.H"
 
 namespace fs = std::filesystem;
 using namespace swf;
+using swf::test::readFile;
+using swf::test::writeFile;
 
 namespace {
 
-std::string readFile(const fs::path& p)
-{
-    std::ifstream is(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
-}
-
-void writeFile(const fs::path& p, const std::string& text)
-{
-    fs::create_directories(p.parent_path());
-    std::ofstream os(p, std::ios::binary);
-    os << text;
-}
-
-// A case folder <tmp>/swfBlockParticles_<test>_<pid>/case, removed afterwards.
+// A case folder <tmp>/swfTest_<suite>_<test>_<pid>/case (not created: the tests write
+// what they need), removed afterwards.
 class TempCase
 {
 public:
-    TempCase()
-    {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        root_ = fs::temp_directory_path() /
-                ("swfBlockParticles_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-                 std::to_string(::getpid()));
-        fs::remove_all(root_);
-        fs::create_directories(root_);
-        dir_ = root_ / "case";
-    }
-    ~TempCase() { std::error_code ec; fs::remove_all(root_, ec); }
+    TempCase() : dir_(tmp_.root() / "case") {}
     const fs::path& dir() const { return dir_; }
     fs::path dictFile() const { return dir_ / "system" / "blockParticlesDict"; }
     void writeDict(const std::string& text) const { writeFile(dictFile(), text); }
@@ -61,7 +40,7 @@ public:
     // Runs blockParticles -case <dir>; returns its exit code, keeps stdout and stderr.
     int run()
     {
-        const fs::path out = root_ / "stdout", err = root_ / "stderr";
+        const fs::path out = tmp_.root() / "stdout", err = tmp_.root() / "stderr";
         const std::string cmd = std::string("'") + SWF_BLOCKPARTICLES_EXE + "' -case '" + dir_.string() + "' > '" +
                                 out.string() + "' 2> '" + err.string() + "'";
         const int status = std::system(cmd.c_str());
@@ -73,7 +52,7 @@ public:
     int makeFlapTank(const std::string& args) const
     {
         const std::string cmd = std::string("bash '") + SWF_MAKECASE_FLAPTANK + "' " + args + " -o '" + dir_.string() +
-                                "' > '" + (root_ / "makeCase.log").string() + "' 2>&1";
+                                "' > '" + (tmp_.root() / "makeCase.log").string() + "' 2>&1";
         const int status = std::system(cmd.c_str());
         return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     }
@@ -81,7 +60,8 @@ public:
     const std::string& err() const { return stderr_; }
 
 private:
-    fs::path root_, dir_;
+    swf::test::TempDir tmp_;    // declared first: dir_ is made from it
+    fs::path dir_;
     std::string stdout_, stderr_;
 };
 

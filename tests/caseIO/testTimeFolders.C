@@ -16,31 +16,15 @@
 #include "atomicFile.H"
 #include "error.H"
 #include "timeFolders.H"
+#include "testTools.H"
 
 namespace fs = std::filesystem;
 using namespace swf;
+using swf::test::readFile;
+using swf::test::TempDir;
+using swf::test::writeFile;
 
 namespace {
-
-// A fresh empty folder per test, removed afterwards.
-class TempDir
-{
-public:
-    TempDir()
-    {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        path_ = fs::temp_directory_path()
-              / ("swfTest_" + std::string(info->test_suite_name()) + "_" + info->name() + "_"
-                 + std::to_string(::getpid()));
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() { std::error_code ec; fs::remove_all(path_, ec); }
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
 
 std::vector<std::string> names(const std::vector<TimeFolder>& times)
 {
@@ -56,19 +40,6 @@ std::vector<TimeFolder> makeTimes(const std::vector<double>& values)
     return t;
 }
 
-std::string readFile(const fs::path& p)
-{
-    std::ifstream is(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
-}
-
-void writeFile(const fs::path& p, const std::string& text)
-{
-    std::ofstream os(p, std::ios::binary);
-    os << text;
-}
 
 // Files in `dir` other than the ones listed.
 std::vector<std::string> othersIn(const fs::path& dir, const std::vector<std::string>& expected)

@@ -19,46 +19,20 @@
 #include "error.H"
 #include "particleIO.H"
 #include "timeFolders.H"
+#include "testTools.H"
 
 namespace fs = std::filesystem;
 using namespace swf;
+using swf::test::readFile;
+using swf::test::writeFile;
 
 namespace {
 
-class TempDir
+// The case folder's name gives the .pvd's name.
+struct TempDir : swf::test::TempDir
 {
-public:
-    TempDir()
-    {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        // The case folder's name gives the .pvd's name.
-        parent_ = fs::temp_directory_path()
-                / ("swfTest_" + std::string(info->test_suite_name()) + "_" + info->name() + "_"
-                   + std::to_string(::getpid()));
-        fs::remove_all(parent_);
-        path_ = parent_ / "myCase";
-        fs::create_directories(path_);
-    }
-    ~TempDir() { std::error_code ec; fs::remove_all(parent_, ec); }
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path parent_, path_;
+    TempDir() : swf::test::TempDir("myCase") {}
 };
-
-std::string readFile(const fs::path& p)
-{
-    std::ifstream is(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
-}
-
-void writeFile(const fs::path& p, const std::string& text)
-{
-    std::ofstream os(p, std::ios::binary);
-    os << text;
-}
 
 // Awkward but normal (no NaN, no subnormal) values: 0.1, 1/3, -0, the largest and
 // smallest normal doubles, and random bit patterns of every exponent.
