@@ -33,6 +33,7 @@ SphCase::SphCase(const std::filesystem::path& dir) : caseDir(dir)
 
     double t = 0;
     particles = readParticleTime(caseDir, runTime->startTimeName(), &t);
+    schemes.chooseFor(particles.size());
     const auto timeFile = caseDir / runTime->startTimeName() / "uniform" / "time";
     if (std::filesystem::exists(timeFile))
     {

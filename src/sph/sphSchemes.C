@@ -185,8 +185,11 @@ SphSchemes SphSchemes::read(const Dictionary& d)
     if (d.found("neighbourList"))
     {
         const Dictionary& sd = d.subDict("neighbourList");
-        if (sd.getOrDefault<bool>("cacheGradientFactors", true)) s.gradientFactors = CachedGradientFactors{};
-        else s.gradientFactors = ComputedGradientFactors{};
+        const std::string cache = sd.getWordOrDefault("cacheGradientFactors",
+                                                      {"auto", "yes", "no", "on", "off", "true", "false"}, "auto");
+        s.gradientFactorsAuto = cache == "auto";
+        if (cache == "yes" || cache == "on" || cache == "true") s.gradientFactors = CachedGradientFactors{};
+        if (cache == "no" || cache == "off" || cache == "false") s.gradientFactors = ComputedGradientFactors{};
         sd.checkNoUnknownKeys();
     }
     d.checkNoUnknownKeys();
@@ -224,8 +227,17 @@ std::string SphSchemes::summary() const
        << "\n    soundSpeed                    " << soundSpeed.coefficient << " x " << soundSpeed.reference
        << "\n    timeStep                      CFL " << timeStep.CFL << " with c0 + " << timeStep.velocity
        << "\n    gradient factors              "
-       << std::visit([](auto c) { return std::string(c.typeName); }, gradientFactors) << "\n";
+       << std::visit([](auto c) { return std::string(c.typeName); }, gradientFactors)
+       << (gradientFactorsAuto ? " (auto: cached up to " + std::to_string(autoCacheParticles) + " particles)" : "")
+       << "\n";
     return os.str();
+}
+
+void SphSchemes::chooseFor(std::size_t particles)
+{
+    if (!gradientFactorsAuto) return;
+    if (particles <= autoCacheParticles) gradientFactors = CachedGradientFactors{};
+    else gradientFactors = ComputedGradientFactors{};
 }
 
 KernelChoice makeKernel(const SphSchemes& s, double h)

@@ -18,7 +18,7 @@
 //                                   // flowSpeed needs `speed <m/s>;` (largest expected flow speed, classic coefficient 10)
 //   timeStep        { CFL 0.4; velocity waveCelerity; }                      // velocity: waveCelerity (paper) | maxSpeed
 //   checks          { densityRange (0.8 1.2); }     // a density outside rho0*(min max) stops the run
-//   neighbourList   { cacheGradientFactors yes; }   // no: less than half the memory, slower (gradientFactors.H)
+//   neighbourList   { cacheGradientFactors auto; }  // | yes | no: less than half the memory, slower (gradientFactors.H)
 //
 // Presets: `paper` is every choice of the paper (numberDensity mass, bonetLok, laminar,
 // shepard, neighbourCount 0.65, ozbulut 0.075 dxInMetres, xu 0.04, dynamic walls,
@@ -114,9 +114,13 @@ struct SphSchemes
     TimeStepScheme timeStep;
     double densityMin = 0.8, densityMax = 1.2;
     GradientFactorChoice gradientFactors = CachedGradientFactors{};
+    bool gradientFactorsAuto = true;    // chosen by chooseFor() from the particle count
 
     // Reads system/sphSchemes; refuses unknown names and combinations that cannot work.
     static SphSchemes read(const Dictionary& dict);
+
+    // Settles the choices that depend on the case's size (cacheGradientFactors auto).
+    void chooseFor(std::size_t particles);
 
     // One line per choice, for the log.
     std::string summary() const;

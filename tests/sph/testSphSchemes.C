@@ -146,8 +146,18 @@ TEST(SphSchemes, freeSurfaceCorrectionNeedsDetection)
 
 TEST(SphSchemes, gradientFactorStorage)
 {
-    EXPECT_TRUE(std::holds_alternative<CachedGradientFactors>(read("preset paper;\n").gradientFactors));
-    EXPECT_TRUE(std::holds_alternative<ComputedGradientFactors>(
-        read("neighbourList { cacheGradientFactors no; }\n").gradientFactors));
+    // auto (the default): the cache up to autoCacheParticles, computed above.
+    const auto storedFor = [&](const std::string& text, std::size_t particles) {
+        SphSchemes s = read(text);
+        s.chooseFor(particles);
+        return std::holds_alternative<CachedGradientFactors>(s.gradientFactors);
+    };
+    EXPECT_TRUE(storedFor("preset paper;\n", 66284));
+    EXPECT_TRUE(storedFor("preset paper;\n", autoCacheParticles));
+    EXPECT_FALSE(storedFor("preset paper;\n", autoCacheParticles + 1));
+    EXPECT_FALSE(storedFor("neighbourList { cacheGradientFactors auto; }\n", 1015082));
+    // An explicit choice holds at any size.
+    EXPECT_TRUE(storedFor("neighbourList { cacheGradientFactors yes; }\n", 1015082));
+    EXPECT_FALSE(storedFor("neighbourList { cacheGradientFactors no; }\n", 1000));
     EXPECT_TRUE(has(errorOf("neighbourList { cacheGradientFactors maybe; }\n"), "cacheGradientFactors"));
 }
