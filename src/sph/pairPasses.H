@@ -89,14 +89,28 @@ inline void gradientFactors(const Kernel& kernel, const double* __restrict x, co
     }
 }
 
-// Kernel gradient correction matrix L_i (physics.md eq. 14) of one particle from its
-// pairs' gradient factors, guarded: the identity where the support is not full or the
-// matrix is ill-conditioned, and for boundary particles.
+// Kernel gradient correction matrix L_i (physics.md eq. 14) from the moments
+// M = - sum_j V_j F_ij r_ij (x) r_ij of a fluid particle with N_i neighbours, guarded:
+// the identity where the support is not full or M is ill-conditioned.
+inline CorrectionMatrix correctionFromMoments(const BonetLokCorrection& correction, double N, double Mxx, double Mxz,
+                                              double Mzz)
+{
+    CorrectionMatrix L;
+    const double det = Mxx * Mzz - Mxz * Mxz;
+    if (N >= correction.minNeighbours && det > correction.minDeterminant)
+    {
+        L.xx = Mzz / det;
+        L.xz = -Mxz / det;
+        L.zz = Mxx / det;
+    }
+    return L;
+}
+
+// L_i of one particle from its pairs' gradient factors (the identity for boundary particles).
 inline CorrectionMatrix correctionMatrix(const BonetLokCorrection& correction, const ParticleSet& P, const SphFields& f,
                                          std::size_t i, const std::uint32_t* js, const double* F, int count)
 {
-    CorrectionMatrix L;
-    if (P.type[i] != std::uint8_t(ParticleType::fluid) || double(f.N[i]) < correction.minNeighbours) return L;
+    if (P.type[i] != std::uint8_t(ParticleType::fluid)) return {};
     const double* x = P.x.data();
     const double* z = P.z.data();
     const double* V = f.V.data();
@@ -110,18 +124,11 @@ inline CorrectionMatrix correctionMatrix(const BonetLokCorrection& correction, c
         Mxz += s * ex * ez;
         Mzz += s * ez * ez;
     }
-    const double det = Mxx * Mzz - Mxz * Mxz;
-    if (det > correction.minDeterminant)
-    {
-        L.xx = Mzz / det;
-        L.xz = -Mxz / det;
-        L.zz = Mxx / det;
-    }
-    return L;
+    return correctionFromMoments(correction, double(f.N[i]), Mxx, Mxz, Mzz);
 }
 
-// L_i of every particle (the force pass computes each where it uses it; this is for
-// inspecting them).
+// L_i of every particle (the force pass builds each from the moments it sums along
+// with the forces; this is for inspecting them).
 template<class Kernel>
 std::vector<CorrectionMatrix> correctionMatrices(const Kernel& kernel, const BonetLokCorrection& correction,
                                                  const NeighbourList& nl, const ParticleSet& P, const SphFields& f)
@@ -179,33 +186,50 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
         const double* Fs = computedF;
         if constexpr (GradientFactors::cached) Fs = f.pairGradFactor.data() + nl.offset(i);
         else gradientFactors(kernel, x, z, i, js, count, computedF);
-        CorrectionMatrix L;
-        if constexpr (Correction::enabled) L = correctionMatrix(correction, P, f, i, js, Fs, count);
-        double dRho = 0, accX = 0, accZ = 0;
+        // L_i is the same for all of i's pairs, so the pairs are summed with the plain
+        // gradient g_ij = F_ij r_ij and L_i applied to the sums, in the same loop that
+        // sums the moments L_i is made of:
+        //   drho_i/dt = sum_j m_j v_ij . L g_ij = Lxx Sxx + Lxz Sxz + Lzz Szz,
+        //     Sxx = sum m_j u_ij gx, Szz = sum m_j w_ij gz, Sxz = sum m_j (u_ij gz + w_ij gx)
+        //   dv_i/dt   = L sum_j (-m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) g_ij) + g
+        // (boundary particles keep the identity).
+        constexpr bool corrected = Correction::enabled && Fluid;
+        const double xi = x[i], zi = z[i], ui = u[i], wi = w[i], rhoI = rho[i], pI = pOverRho2[i];
+        double sXX = 0, sXZ = 0, sZZ = 0, diffused = 0, accX = 0, accZ = 0, mXX = 0, mXZ = 0, mZZ = 0;
         for (int k = 0; k < count; ++k)
         {
             const std::uint32_t j = js[k];
-            const double ex = x[i] - x[j], ez = z[i] - z[j];
+            const double ex = xi - x[j], ez = zi - z[j];
             const double F = Fs[k];
-            double gX = F * ex, gZ = F * ez;
-            if constexpr (Correction::enabled) applyCorrection(L.xx, L.xz, L.zz, gX, gZ);
-
-            dRho += m[j] * ((u[i] - u[j]) * gX + (w[i] - w[j]) * gZ);
+            const double gX = F * ex, gZ = F * ez;
+            const double du = ui - u[j], dw = wi - w[j], mj = m[j];
+            sXX += mj * du * gX;
+            sZZ += mj * dw * gZ;
+            if constexpr (corrected)
+            {
+                sXZ += mj * (du * gZ + dw * gX);
+                const double sV = -V[j] * F;
+                mXX += sV * ex * ex;
+                mXZ += sV * ex * ez;
+                mZZ += sV * ez * ez;
+            }
             if constexpr (Fluid)
             {
                 if constexpr (Diffusion::enabled)
                     if (type[j] == std::uint8_t(ParticleType::fluid))
-                        dRho += diffusion.coefficient * V[j] * (rho[i] - rho[j] - diffusion.hydrostatic(z[j] - z[i])) * F;
-                PairState s{(uv[i] - uv[j]) * ex + (wv[i] - wv[j]) * ez, ex * ex + ez * ez, rho[i], rho[j], 0, 0};
+                        diffused += diffusion.coefficient * V[j] * (rhoI - rho[j] - diffusion.hydrostatic(z[j] - zi)) * F;
+                PairState s{(uv[i] - uv[j]) * ex + (wv[i] - wv[j]) * ez, ex * ex + ez * ez, rhoI, rho[j], 0, 0};
                 if constexpr (Viscosity::needsSoundSpeed) { s.cI = c[i]; s.cJ = c[j]; }
-                const double coef = m[j] * (pOverRho2[i] + pOverRho2[j] + viscosity.Pi(s));
+                const double coef = mj * (pI + pOverRho2[j] + viscosity.Pi(s));
                 accX -= coef * gX;
                 accZ -= coef * gZ;
             }
         }
-        f.drhodt[i] = dRho;
-        f.ax[i] = Fluid ? accX + gx : 0.0;
-        f.az[i] = Fluid ? accZ + gz : 0.0;
+        CorrectionMatrix L;
+        if constexpr (corrected) L = correctionFromMoments(correction, double(f.N[i]), mXX, mXZ, mZZ);
+        f.drhodt[i] = L.xx * sXX + L.xz * sXZ + L.zz * sZZ + diffused;
+        f.ax[i] = Fluid ? L.xx * accX + L.xz * accZ + gx : 0.0;
+        f.az[i] = Fluid ? L.xz * accX + L.zz * accZ + gz : 0.0;
     };
 
 #pragma omp parallel for schedule(static)
