@@ -21,7 +21,7 @@ while [ $# -gt 0 ]; do
 done
 bin="${SWF_BUILD_DIR:-$root/build}/bin"
 work="${SWF_BENCH_DIR:-/tmp/swfBench}/paper$resolution"
-rm -rf "$work"
+rm -rf "$work"; mkdir -p "$(dirname "$work")"
 "$root/tutorials/flapWaveTank/makeCase" 0.25 -resolution "$resolution" -preset "$preset" -o "$work" > /dev/null
 cd "$work"
 [ -z "$extra" ] || printf '%s\n' "$extra" >> system/sphSchemes
