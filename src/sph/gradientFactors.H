@@ -10,9 +10,9 @@
 // no:   the force pass computes F_ij again; nothing is stored per pair: less than half
 //       the memory (356 against 802 B per particle at 1 M particles).
 // auto: yes up to autoCacheParticles, no above. Measured on the paper's case, 2 threads
-//       (README, "Speed: the paper's case"): the cache saves 19 % of a step at 66 k
-//       particles, 9 % at 0.26 and 0.51 M, 2 % at 1 M, where reading 440 MB of cache per
-//       pass costs about what computing it does.
+//       (README, "Speed: the paper's case"): the cache saves 12 % of a step at 66 k
+//       particles, 9 % at 0.26 and 0.51 M, nothing at 1 M, where reading 440 MB of cache
+//       per pass costs what computing it does.
 
 #include <cstddef>
 #include <variant>
