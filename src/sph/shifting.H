@@ -44,7 +44,7 @@ inline void shiftParticles(const NeighbourList& nl, ParticleSet& P, SphFields& f
                 const double r2 = ex * ex + ez * ez;
                 const bool inside = r2 < support2 && r2 > 0;
                 const double r = std::sqrt(r2);
-                const double inv3 = inside ? 1.0 / (r2 * r + (inside ? 0.0 : 1.0)) : 0.0;
+                const double inv3 = 1.0 / (inside ? r2 * r : 1.0) * (inside ? 1.0 : 0.0);   // no 1/0 in a masked lane
                 sumR += inside ? r : 0.0;
                 count += inside;
                 sx += ex * inv3;
