@@ -48,8 +48,6 @@ struct Block
         f.resize(P.size());
         cells.sortByCell(P, kernel.support() * 1.05);
         nl.build(cells, P, kernel.support() * 1.05);
-        f.uVisc = P.u;
-        f.wVisc = P.w;
         pairPasses::kernelSums<QuinticKernel, ShepardDensityFilter>(kernel, nl, P, f);
     }
 };

@@ -38,10 +38,12 @@ void NeighbourList::build(const CellList& cells, const ParticleSet& particles, d
         });
     };
 
-    // The widest candidate range of a row, over the cells (it sets the offsets' width).
+    // The widest candidate range of a row, over the cells that hold particles (it sets
+    // the offsets' width; an empty cell's range is no particle's).
     std::uint32_t widestRow = 0;
     for (std::uint32_t c = 0; c + 1 < std::uint32_t(cellStart_.size()); ++c)
-        forEachRow(c, [&](std::uint32_t j0, std::uint32_t j1) { widestRow = std::max(widestRow, j1 - j0); });
+        if (cellStart_[c + 1] > cellStart_[c])
+            forEachRow(c, [&](std::uint32_t j0, std::uint32_t j1) { widestRow = std::max(widestRow, j1 - j0); });
 
     // Count: the cell of each particle and its neighbours per row.
     std::uint32_t most = 0;

@@ -13,6 +13,7 @@
 //       A wall particle with no fluid neighbour keeps p = 0, rho = rho0.
 
 #include <cmath>
+#include <stdexcept>
 
 #include "equationOfState.H"
 #include "neighbourList.H"
@@ -29,6 +30,8 @@ void extrapolateWallPressure(const Kernel& kernel, const NeighbourList& nl, Part
     const std::size_t n = P.size();
     const double* x = P.x.data();
     const double* z = P.z.data();
+    if (f.uVisc.size() != n || f.wVisc.size() != n)
+        throw std::logic_error("extrapolateWallPressure: SphFields has no ghost velocities (resize it for Adami walls)");
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {

@@ -1,13 +1,15 @@
 // The force pass (pairPasses::forces) against physics.md eqs. 10-14 written out pair by
 // pair over every particle within the support (no neighbour list): continuity and
 // momentum with the laminar viscous term, with the Bonet-Lok correction applied to each
-// pair's gradient (the pass applies L_i to the sums instead) and without it, on a
+// pair's gradient (the pass applies L_i to the sums instead) and without it, with and
+// without Fourtakas density diffusion (which takes the uncorrected gradient), on a
 // disordered block with wall rows (boundary particles: continuity only, no correction).
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "densityDiffusion.H"
 #include "kernel.H"
 #include "pairPasses.H"
 #include "sphTestTools.H"
@@ -41,8 +43,8 @@ struct Rates
     std::size_t corrected = 0;    // fluid particles whose L differs from the identity
 };
 
-template<class Correction>
-void expectEqualToThePairSums(const Correction& correction, bool corrected)
+template<class Correction, class Diffusion = NoDensityDiffusion>
+void expectEqualToThePairSums(const Correction& correction, bool corrected, const Diffusion& diffusion = {})
 {
     ParticleSet P = movingBlock();
     const QuinticKernel kernel(1.33 * dx);
@@ -50,8 +52,8 @@ void expectEqualToThePairSums(const Correction& correction, bool corrected)
     nb.build(P, kernel.support());
     pairPasses::kernelSums<QuinticKernel, NoDensityFilter, CachedGradientFactors>(kernel, nb.nl, P, nb.f);
     const double eta2 = 0.01 * kernel.h * kernel.h;
-    pairPasses::forces<CachedGradientFactors>(kernel, correction, LaminarViscosity{nu, eta2}, NoDensityDiffusion{},
-                                              nb.nl, P, nb.f, 0.0, gz, true);
+    pairPasses::forces<CachedGradientFactors>(kernel, correction, LaminarViscosity{nu, eta2}, diffusion, nb.nl, P,
+                                              nb.f, 0.0, gz, true);
 
     // The reference, pair by pair.
     const double support = kernel.support();
@@ -91,6 +93,10 @@ void expectEqualToThePairSums(const Correction& correction, bool corrected)
             const double gx = Lxx * F * ex + Lxz * F * ez, gzc = Lxz * F * ex + Lzz * F * ez;
             const double du = P.u[i] - P.u[j], dw = P.w[i] - P.w[j];
             dRho += P.mass[j] * (du * gx + dw * gzc);
+            if constexpr (Diffusion::enabled)
+                if (fluid && P.type[j] == std::uint8_t(ParticleType::fluid))
+                    dRho += diffusion.coefficient * nb.f.V[j] *
+                            (P.rho[i] - P.rho[j] - diffusion.hydrostatic(P.z[j] - P.z[i])) * F;
             const double Pi = -16 * nu / (P.rho[i] + P.rho[j]) * (du * ex + dw * ez) / (r * r + eta2);
             const double coef =
                 P.mass[j] * (P.p[i] / (P.rho[i] * P.rho[i]) + P.p[j] / (P.rho[j] * P.rho[j]) + Pi);
@@ -124,4 +130,62 @@ TEST(Forces, equalThePairSumsWithCorrection)
     BonetLokCorrection correction;
     correction.minNeighbours = 30;
     expectEqualToThePairSums(correction, true);
+}
+
+// Diffusion for c0 = 40 m/s, delta 0.1; the block's density waves make it a sizeable part
+// of drho/dt (checked below), and it must not go through L_i.
+FourtakasDensityDiffusion diffusionForTheBlock()
+{
+    FourtakasDensityDiffusion d;
+    const double c0 = 40, gamma = 7, B = 1000 * c0 * c0 / gamma;
+    d.coefficient = 2 * d.delta * 1.33 * dx * c0;
+    d.gOverB = 1000 * 9.81 / B;
+    d.invGamma = 1 / gamma;
+    return d;
+}
+
+TEST(Forces, equalThePairSumsWithCorrectionAndDiffusion)
+{
+    BonetLokCorrection correction;
+    correction.minNeighbours = 30;
+    expectEqualToThePairSums(correction, true, diffusionForTheBlock());
+}
+
+TEST(Forces, diffusionChangesTheContinuityRate)
+{
+    // Guards the test above: without this, a diffusion term lost in the pass and in the
+    // reference alike would go unseen.
+    ParticleSet P = movingBlock();
+    const QuinticKernel kernel(1.33 * dx);
+    Neighbourhood nb;
+    nb.build(P, kernel.support());
+    pairPasses::kernelSums<QuinticKernel, NoDensityFilter, CachedGradientFactors>(kernel, nb.nl, P, nb.f);
+    const LaminarViscosity viscosity{nu, 0.01 * kernel.h * kernel.h};
+    pairPasses::forces<CachedGradientFactors>(kernel, NoKernelGradientCorrection{}, viscosity, NoDensityDiffusion{}, nb.nl,
+                                              P, nb.f, 0.0, gz, true);
+    const std::vector<double> without = nb.f.drhodt;
+    pairPasses::forces<CachedGradientFactors>(kernel, NoKernelGradientCorrection{}, viscosity, diffusionForTheBlock(),
+                                              nb.nl, P, nb.f, 0.0, gz, true);
+    double largest = 0, change = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        largest = std::max(largest, std::abs(without[i]));
+        change = std::max(change, std::abs(nb.f.drhodt[i] - without[i]));
+    }
+    EXPECT_GT(change, 0.05 * largest);
+}
+
+TEST(Forces, artificialViscosityWithoutSoundSpeedsIsAnError)
+{
+    ParticleSet P = movingBlock();
+    const QuinticKernel kernel(1.33 * dx);
+    Neighbourhood nb;
+    nb.build(P, kernel.support());    // SphFields without sound speeds
+    pairPasses::kernelSums<QuinticKernel, NoDensityFilter, CachedGradientFactors>(kernel, nb.nl, P, nb.f);
+    ArtificialViscosity viscosity;
+    viscosity.h = kernel.h;
+    viscosity.eta2 = 0.01 * kernel.h * kernel.h;
+    EXPECT_THROW((pairPasses::forces<CachedGradientFactors>(kernel, NoKernelGradientCorrection{}, viscosity,
+                                                            NoDensityDiffusion{}, nb.nl, P, nb.f, 0.0, gz, true)),
+                 std::logic_error);
 }
