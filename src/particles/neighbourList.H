@@ -47,6 +47,7 @@ public:
     std::size_t size() const { return cell_.size(); }
     std::size_t pairs() const { return pairs_; }               // total directed pairs
     std::uint32_t mostNeighbours() const { return most_; }
+    int offsetBytes() const { return wide_ ? 2 : 1; }         // per stored neighbour
     std::size_t bytes() const;                                  // memory held
 
 private:

@@ -95,6 +95,27 @@ TEST(CellList, neighbourListEqualsBruteForce)
     }
 }
 
+TEST(CellList, offsetWidthFollowsTheOccupiedCells)
+{
+    // Two clumps of 130 particles two cells apart, with an empty cell between them: no
+    // particle has more than 130 candidates in its row, so one byte per neighbour holds,
+    // though the empty cell's range spans 260 particles.
+    ParticleSet P;
+    for (int k = 0; k < 130; ++k)
+    {
+        P.add(0.0003 * k, 0.0002 * (k % 7), ParticleType::fluid);
+        P.add(0.2 + 0.0003 * k, 0.0002 * (k % 7), ParticleType::fluid);
+    }
+    CellList cells;
+    cells.sortByCell(P, 0.1);
+    ASSERT_EQ(cells.nx(), 3);
+    ASSERT_EQ(cells.cellStart(2) - cells.cellStart(1), 0u);    // the middle cell is empty
+    NeighbourList nl;
+    nl.build(cells, P, 0.1);
+    EXPECT_EQ(nl.offsetBytes(), 1);
+    expectSameAsBruteForce(nl, P, 0.1, "two clumps");
+}
+
 TEST(CellList, degenerateLayouts)
 {
     // All particles on one horizontal line (a single row of cells), and a single particle.
