@@ -5,6 +5,7 @@
 #include <limits>
 #include <ostream>
 #include <system_error>
+#include <type_traits>
 
 #include <unistd.h>
 
@@ -167,21 +168,15 @@ void writeParticlesVtp(const fs::path& file, const ParticleSet& ps, double time)
 
     // One vertex cell per point, so that ParaView draws them with any representation.
     // 32-bit connectivity (and offsets) where it fits: half the memory of vtkIdType.
-    vtkSmartPointer<vtkDataArray> connectivity;
-    if (n < std::size_t(std::numeric_limits<std::int32_t>::max()))
-    {
-        vtkNew<vtkTypeInt32Array> c32;
-        c32->SetNumberOfTuples(nn);
-        for (vtkIdType i = 0; i < nn; ++i) c32->SetValue(i, std::int32_t(i));
-        connectivity = c32;
-    }
-    else
-    {
-        vtkNew<vtkIdTypeArray> c64;
-        c64->SetNumberOfTuples(nn);
-        for (vtkIdType i = 0; i < nn; ++i) c64->SetValue(i, i);
-        connectivity = c64;
-    }
+    const auto identity = [nn](auto array) -> vtkSmartPointer<vtkDataArray> {
+        using Value = typename std::remove_reference_t<decltype(*array)>::ValueType;
+        array->SetNumberOfTuples(nn);
+        for (vtkIdType i = 0; i < nn; ++i) array->SetValue(i, Value(i));
+        return array;
+    };
+    const vtkSmartPointer<vtkDataArray> connectivity =
+        n < std::size_t(std::numeric_limits<std::int32_t>::max()) ? identity(vtkSmartPointer<vtkTypeInt32Array>::New())
+                                                                  : identity(vtkSmartPointer<vtkIdTypeArray>::New());
     vtkNew<vtkCellArray> verts;
     verts->SetData(1, connectivity);
     poly->SetVerts(verts);

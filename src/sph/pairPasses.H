@@ -228,8 +228,9 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
         CorrectionMatrix L;
         if constexpr (corrected) L = correctionFromMoments(correction, double(f.N[i]), mXX, mXZ, mZZ);
         f.drhodt[i] = L.xx * sXX + L.xz * sXZ + L.zz * sZZ + diffused;
-        f.ax[i] = Fluid ? L.xx * accX + L.xz * accZ + gx : 0.0;
-        f.az[i] = Fluid ? L.xz * accX + L.zz * accZ + gz : 0.0;
+        applyCorrection(L.xx, L.xz, L.zz, accX, accZ);
+        f.ax[i] = Fluid ? accX + gx : 0.0;
+        f.az[i] = Fluid ? accZ + gz : 0.0;
     };
 
 #pragma omp parallel for schedule(static)

@@ -14,6 +14,12 @@ namespace swf {
 namespace {
 using Clock = std::chrono::steady_clock;
 constexpr std::uint8_t fluidType = std::uint8_t(ParticleType::fluid);
+
+// Whether the chosen viscous term reads local sound speeds (SphFields::c).
+bool needsSoundSpeed(const ViscosityChoice& v)
+{
+    return std::visit([](const auto& m) { return std::decay_t<decltype(m)>::needsSoundSpeed; }, v);
+}
 } // namespace
 
 double soundSpeed(const SphSchemes& s, const PhysicalProperties& props)
@@ -55,8 +61,7 @@ SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const Ph
         dd->gOverB = props_.rho0 * std::hypot(props_.gx, props_.gz) / eos_.B;
         dd->invGamma = 1.0 / eos_.gamma;
     }
-    f_.resize(P_.size(), schemes_.wallTreatment != WallTreatment::dynamic,
-              std::visit([](const auto& v) { return std::decay_t<decltype(v)>::needsSoundSpeed; }, viscosity_));
+    f_.resize(P_.size(), schemes_.wallTreatment != WallTreatment::dynamic, needsSoundSpeed(viscosity_));
 
     // The domain: the boundary particles' box, with room above for splashes.
     double xmin = 1e300, xmax = -1e300, zmin = 1e300, zmax = -1e300;
@@ -203,7 +208,7 @@ void SphSolver::evaluateRates(bool filterDensity)
             extrapolateWallPressure(kernel, neighbours_, P_, f_, eos_, props_.gx, props_.gz, bodyAcceleration);
         }, kernel_);
     }
-    if (std::visit([](const auto& v) { return std::decay_t<decltype(v)>::needsSoundSpeed; }, viscosity_))
+    if (needsSoundSpeed(viscosity_))
     {
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < P_.size(); ++i) f_.c[i] = eos_.soundSpeed(P_.rho[i]);
