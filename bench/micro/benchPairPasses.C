@@ -9,6 +9,7 @@
 
 #include "cellList.H"
 #include "neighbourList.H"
+#include "kernel.H"
 #include "pairPasses.H"
 
 using namespace swf;

@@ -13,6 +13,8 @@
 // and is zero for a hydrostatic density field.
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 
 namespace swf {
 
@@ -37,6 +39,47 @@ struct FourtakasDensityDiffusion
         // respects the compressibility limit; exact to O(x^2).
         const double x = gOverB * zjMinusZi;
         return rho0 * x * invGamma * (1.0 - 0.5 * (invGamma - 1.0) * (-x));
+    }
+};
+
+// The diffusive term as a term of the force pass (pairLoop.H), added to drho_i/dt after
+// the continuity term; fluid-fluid pairs only (isFluid_j = 1 for fluid, 0 otherwise, a
+// factor rather than a branch). A null term when the diffusion is off.
+template<class Diffusion>
+struct DensityDiffusionTerm
+{
+    static constexpr int sums = Diffusion::enabled ? 1 : 0;
+    Diffusion diffusion;
+    const double* rho = nullptr;
+    const double* V = nullptr;
+    const double* z = nullptr;
+    const double* isFluid = nullptr;
+    double* drhodt = nullptr;
+
+    struct Local
+    {
+        const DensityDiffusionTerm& t;
+        double rhoI, zi;
+        void start(double* s) const
+        {
+            if constexpr (Diffusion::enabled) s[0] = 0;
+        }
+        template<class P>
+        void pair(double* s, const P& p) const
+        {
+            if constexpr (Diffusion::enabled)
+            {
+                const std::uint32_t j = p.j;
+                s[0] += t.diffusion.coefficient * t.V[j] * (rhoI - t.rho[j] - t.diffusion.hydrostatic(t.z[j] - zi)) *
+                        p.F * t.isFluid[j];
+            }
+        }
+    };
+    Local at(std::size_t i) const { return {*this, rho[i], z[i]}; }
+    template<class L>
+    void finish(std::size_t i, const double* s, const L&) const
+    {
+        if constexpr (Diffusion::enabled) drhodt[i] += s[0];
     }
 };
 

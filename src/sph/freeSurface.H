@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "neighbourList.H"
+#include "pairLoop.H"
 #include "particleSet.H"
 #include "sphFields.H"
 
@@ -29,40 +30,51 @@ inline std::size_t detectFreeSurface(const ParticleSet& P, SphFields& f, std::ui
     return flagged;
 }
 
+// dv_i of eq. 16 (sum_j W_ij, self included, is 1/V_i), kept in f.scratchX, scratchZ.
+struct FreeSurfaceVelocityTerm
+{
+    static constexpr int sums = 2;
+    const double* u = nullptr;
+    const double* w = nullptr;
+    const double* V = nullptr;
+    double* dvX = nullptr;
+    double* dvZ = nullptr;
+
+    struct Local
+    {
+        const double* __restrict u;
+        const double* __restrict w;
+        double ui, wi;
+        void start(double* s) const { s[0] = s[1] = 0; }
+        void pair(double* s, const Pair& p) const
+        {
+            s[0] += (u[p.j] - ui) * p.W;
+            s[1] += (w[p.j] - wi) * p.W;
+        }
+    };
+    Local at(std::size_t i) const { return {u, w, u[i], w[i]}; }
+    void finish(std::size_t i, const double* s, const CorrectionMatrix&) const
+    {
+        dvX[i] = s[0] * V[i];
+        dvZ[i] = s[1] * V[i];
+    }
+};
+
 template<class Kernel>
 void correctFreeSurfaceVelocity(const Kernel& kernel, const NeighbourList& nl, ParticleSet& P, SphFields& f,
                                 double epsilon)
 {
     const std::size_t n = P.size();
-    const double* x = P.x.data();
-    const double* z = P.z.data();
-    const double* u = P.u.data();
-    const double* w = P.w.data();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        double du = 0, dw = 0;
-        if (f.freeSurface[i])
+    const FreeSurfaceVelocityTerm dv{P.u.data(), P.w.data(), f.V.data(), f.scratchX.data(), f.scratchZ.data()};
+    forEachNeighbourhood(nl, n, [&](ParticleNeighbours& nb) {
+        if (!f.freeSurface[nb.i])
         {
-            std::uint32_t js[NeighbourList::maxNeighbours];
-            const int count = nl.gather(i, js);
-            const double xi = x[i], zi = z[i], ui = u[i], wi = w[i];
-#pragma omp simd reduction(+ : du, dw)
-            for (int k = 0; k < count; ++k)
-            {
-                const std::uint32_t j = js[k];
-                const double ex = xi - x[j], ez = zi - z[j];
-                const double W = kernel.W(std::sqrt(ex * ex + ez * ez));
-                du += (u[j] - ui) * W;
-                dw += (w[j] - wi) * W;
-            }
-            // sum_j W_ij, self included, is 1/V_i.
-            du *= f.V[i];
-            dw *= f.V[i];
+            f.scratchX[nb.i] = f.scratchZ[nb.i] = 0;
+            return;
         }
-        f.scratchX[i] = du;
-        f.scratchZ[i] = dw;
-    }
+        nb.evaluate<KernelValues::value>(kernel, P.x.data(), P.z.data());
+        sumPairs<true>(nb, P.x.data(), P.z.data(), IdentityCorrection{}, dv);
+    });
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
         if (f.freeSurface[i])

@@ -13,6 +13,8 @@
 //   kernelGradientCorrection { type bonetLok; minDeterminant 0.1; fullSupportFraction 0.65; }
 // none: grad~ = grad, and L is never computed.
 
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace swf {
@@ -46,5 +48,60 @@ inline void applyCorrection(double Lxx, double Lxz, double Lzz, double& gx, doub
     gx = cx;
     gz = cz;
 }
+
+// -- As the first argument of a pair pass (pairLoop.H) ----------------------------
+
+// No correction: L_i = I, nothing summed.
+struct IdentityCorrection
+{
+    static constexpr int sums = 0;
+    struct Local
+    {
+        void start(double*) const {}
+        template<class P>
+        void pair(double*, const P&) const {}
+    };
+    Local at(std::size_t) const { return {}; }
+    CorrectionMatrix finish(std::size_t, const double*) const { return {}; }
+};
+
+// The moments M = - sum_j V_j F_ij r_ij (x) r_ij of eq. 14, summed with the pass's terms,
+// and L_i = M^-1 from them: the identity where the support is not full (N_i below
+// minNeighbours) or M is ill-conditioned (det <= minDeterminant).
+struct CorrectionMoments
+{
+    static constexpr int sums = 3;
+    BonetLokCorrection correction;
+    const double* V = nullptr;
+    const std::uint32_t* N = nullptr;
+
+    struct Local
+    {
+        const double* __restrict V;
+        void start(double* s) const { s[0] = s[1] = s[2] = 0; }
+        template<class P>
+        void pair(double* s, const P& p) const
+        {
+            const double sV = -V[p.j] * p.F;
+            s[0] += sV * p.ex * p.ex;
+            s[1] += sV * p.ex * p.ez;
+            s[2] += sV * p.ez * p.ez;
+        }
+    };
+    Local at(std::size_t) const { return {V}; }
+    CorrectionMatrix finish(std::size_t i, const double* s) const
+    {
+        CorrectionMatrix L;
+        const double Mxx = s[0], Mxz = s[1], Mzz = s[2];
+        const double det = Mxx * Mzz - Mxz * Mxz;
+        if (double(N[i]) >= correction.minNeighbours && det > correction.minDeterminant)
+        {
+            L.xx = Mzz / det;
+            L.xz = -Mxz / det;
+            L.zz = Mxx / det;
+        }
+        return L;
+    }
+};
 
 } // namespace swf

@@ -2,9 +2,114 @@
 
 #include <sstream>
 
+#include "adamiWall.H"
+#include "dynamicWall.H"
+
 namespace swf {
 
+// -- The registries: one line per model ------------------------------------------------
+
+const Registry<KernelChoice(double)>& kernels()
+{
+    static const auto r = [] {
+        Registry<KernelChoice(double)> reg("kernel");
+        reg.add("quintic", [](double h) { return KernelChoice{QuinticKernel(h)}; }, "Morris et al. 1997, support 3h");
+        reg.add("wendlandC2", [](double h) { return KernelChoice{WendlandC2Kernel(h)}; }, "Wendland 1995, support 2h");
+        return reg;
+    }();
+    return r;
+}
+
+const Registry<ViscosityChoice(const ViscosityParameters&)>& viscosities()
+{
+    using P = const ViscosityParameters&;
+    static const auto r = [] {
+        Registry<ViscosityChoice(P)> reg("viscosity type");
+        const auto laminar = [](P v) { return LaminarViscosity{v.nu, 0.01 * v.h * v.h}; };
+        const auto artificial = [](P v) { return ArtificialViscosity{v.alpha, v.h, 0.01 * v.h * v.h}; };
+        reg.add("laminar", [=](P v) { return ViscosityChoice{laminar(v)}; }, "Monaghan 2005 / Cleary, eq. 12");
+        reg.add("artificial", [=](P v) { return ViscosityChoice{artificial(v)}; }, "Monaghan & Kos 1999");
+        reg.add("laminarArtificial",
+                [=](P v) { return ViscosityChoice{LaminarArtificialViscosity{laminar(v), artificial(v)}}; });
+        reg.add("none", [](P) { return ViscosityChoice{NoViscosity{}}; });
+        return reg;
+    }();
+    return r;
+}
+
+const Registry<std::shared_ptr<const WallTreatment>(const Dictionary&)>& wallTreatments()
+{
+    using D = const Dictionary&;
+    static const auto r = [] {
+        Registry<std::shared_ptr<const WallTreatment>(D)> reg("wallTreatment type");
+        reg.add("dynamic", [](D d) {
+            return std::make_shared<const DynamicWall>(d.getOrDefault<bool>("clampDensity", true));
+        }, "Crespo et al. 2007 (the paper)");
+        reg.add("adami", [](D) { return std::make_shared<const AdamiWall>(); }, "Adami, Hu & Adams 2012");
+        return reg;
+    }();
+    return r;
+}
+
+const Registry<std::shared_ptr<const TimeIntegrator>(const Dictionary&)>& timeIntegrators()
+{
+    using D = const Dictionary&;
+    static const auto r = [] {
+        Registry<std::shared_ptr<const TimeIntegrator>(D)> reg("timeIntegration type");
+        reg.add("predictorCorrector", [](D) { return std::make_shared<const PredictorCorrector>(); },
+                "the paper, eq. 18");
+        reg.add("symplectic", [](D) { return std::make_shared<const Symplectic>(); }, "position Verlet");
+        return reg;
+    }();
+    return r;
+}
+
 namespace {
+
+using D = const Dictionary&;
+
+const Registry<GradientCorrectionChoice(D)>& gradientCorrections()
+{
+    static const auto r = [] {
+        Registry<GradientCorrectionChoice(D)> reg("kernelGradientCorrection type");
+        reg.add("bonetLok", [](D sd) {
+            BonetLokCorrection c;
+            c.minDeterminant = sd.getOrDefault<double>("minDeterminant", 0.1);
+            c.fullSupportFraction = sd.getOrDefault<double>("fullSupportFraction", 0.65);
+            return GradientCorrectionChoice{c};
+        });
+        reg.add("none", [](D) { return GradientCorrectionChoice{NoKernelGradientCorrection{}}; });
+        return reg;
+    }();
+    return r;
+}
+
+const Registry<DensityFilterChoice(D)>& densityFilters()
+{
+    static const auto r = [] {
+        Registry<DensityFilterChoice(D)> reg("densityFilter type");
+        reg.add("shepard", [](D) { return DensityFilterChoice{ShepardDensityFilter{}}; });
+        reg.add("none", [](D) { return DensityFilterChoice{NoDensityFilter{}}; });
+        return reg;
+    }();
+    return r;
+}
+
+const Registry<DensityDiffusionChoice(D)>& densityDiffusions()
+{
+    static const auto r = [] {
+        Registry<DensityDiffusionChoice(D)> reg("densityDiffusion type");
+        reg.add("none", [](D) { return DensityDiffusionChoice{NoDensityDiffusion{}}; });
+        reg.add("fourtakas", [](D sd) {
+            FourtakasDensityDiffusion dd;
+            dd.delta = sd.getOrDefault<double>("delta", 0.1);
+            if (!(dd.delta > 0 && dd.delta <= 1)) sd.error("delta", "must be in (0, 1]; 0.1 is usual");
+            return DensityDiffusionChoice{dd};
+        });
+        return reg;
+    }();
+    return r;
+}
 
 // A model entry is `name { type <word>; ... }`; returns its type (or `deflt` when absent).
 std::string modelType(const Dictionary& d, const std::string& key, const std::vector<std::string>& valid,
@@ -20,7 +125,26 @@ std::string modelType(const Dictionary& d, const std::string& key, const std::ve
     return type;
 }
 
+// The model of entry `key` (`key { type <name>; ... }`), from its family's registry;
+// `deflt` when the entry is absent. Its sub-dictionary then refuses unknown keywords.
+template<class Product>
+Product selectModel(const Dictionary& d, const std::string& key, const Registry<Product(D)>& family,
+                    const std::string& deflt)
+{
+    const std::string type = modelType(d, key, family.names(), deflt);
+    const Dictionary& sd = d.subDictOrEmpty(key);
+    Product p = family.make(type, sd);
+    if (d.found(key)) sd.checkNoUnknownKeys();
+    return p;
+}
+
 } // namespace
+
+SphSchemes::SphSchemes()
+    : wallTreatment(std::make_shared<const DynamicWall>(true)),
+      timeIntegration(std::make_shared<const PredictorCorrector>())
+{
+}
 
 SphSchemes SphSchemes::read(const Dictionary& d)
 {
@@ -29,7 +153,7 @@ SphSchemes SphSchemes::read(const Dictionary& d)
     const bool paper = s.preset == "paper";
     if (paper) s.massRule = MassRule::numberDensity;
 
-    s.kernelName = d.getWordOrDefault("kernel", {"quintic", "wendlandC2"}, paper ? "quintic" : "wendlandC2");
+    s.kernelName = d.getWordOrDefault("kernel", kernels().names(), paper ? "quintic" : "wendlandC2");
     s.smoothingLengthRatio = d.getOrDefault<double>("smoothingLengthRatio", paper ? 1.33 : 2.0);
     if (!(s.smoothingLengthRatio >= 0.8 && s.smoothingLengthRatio <= 3))
         d.error("smoothingLengthRatio", "h/dx must be between 0.8 and 3");
@@ -38,24 +162,9 @@ SphSchemes SphSchemes::read(const Dictionary& d)
                                                 paper ? "numberDensity" : "constant");
     s.massRule = mass == "constant" ? MassRule::constant : MassRule::numberDensity;
 
-    // Kernel gradient correction.
-    if (modelType(d, "kernelGradientCorrection", {"bonetLok", "none"}, paper ? "bonetLok" : "none") == "none")
-        s.gradientCorrection = NoKernelGradientCorrection{};
-    else
-    {
-        BonetLokCorrection c;
-        if (d.found("kernelGradientCorrection"))
-        {
-            const Dictionary& sd = d.subDict("kernelGradientCorrection");
-            c.minDeterminant = sd.getOrDefault<double>("minDeterminant", 0.1);
-            c.fullSupportFraction = sd.getOrDefault<double>("fullSupportFraction", 0.65);
-            sd.checkNoUnknownKeys();
-        }
-        s.gradientCorrection = c;
-    }
+    s.gradientCorrection = selectModel(d, "kernelGradientCorrection", gradientCorrections(), paper ? "bonetLok" : "none");
 
-    // Viscosity.
-    s.viscosityName = modelType(d, "viscosity", {"laminar", "artificial", "laminarArtificial", "none"}, "laminar");
+    s.viscosityName = modelType(d, "viscosity", viscosities().names(), "laminar");
     if (d.found("viscosity"))
     {
         const Dictionary& sd = d.subDict("viscosity");
@@ -67,21 +176,9 @@ SphSchemes SphSchemes::read(const Dictionary& d)
         sd.checkNoUnknownKeys();
     }
 
-    // Density filter.
-    if (modelType(d, "densityFilter", {"shepard", "none"}, paper ? "shepard" : "none") == "none")
-        s.densityFilter = NoDensityFilter{};
-    if (d.found("densityFilter")) d.subDict("densityFilter").checkNoUnknownKeys();
-
+    s.densityFilter = selectModel(d, "densityFilter", densityFilters(), paper ? "shepard" : "none");
     // Density diffusion (not in the paper).
-    if (modelType(d, "densityDiffusion", {"none", "fourtakas"}, paper ? "none" : "fourtakas") == "fourtakas")
-    {
-        FourtakasDensityDiffusion dd;
-        const Dictionary& sd = d.subDictOrEmpty("densityDiffusion");
-        dd.delta = sd.getOrDefault<double>("delta", 0.1);
-        if (!(dd.delta > 0 && dd.delta <= 1)) sd.error("delta", "must be in (0, 1]; 0.1 is usual");
-        s.densityDiffusion = dd;
-    }
-    if (d.found("densityDiffusion")) d.subDict("densityDiffusion").checkNoUnknownKeys();
+    s.densityDiffusion = selectModel(d, "densityDiffusion", densityDiffusions(), paper ? "none" : "fourtakas");
 
     // Free surface detection.
     s.freeSurface.detect = modelType(d, "freeSurface", {"neighbourCount", "none"}, "neighbourCount") != "none";
@@ -139,11 +236,21 @@ SphSchemes SphSchemes::read(const Dictionary& d)
         d.error("shifting", "shifting that spares the free surface needs free-surface detection: add "
                             "freeSurface { type neighbourCount; }, or set shiftFreeSurface yes");
 
-    // Walls.
-    s.wallTreatment = modelType(d, "wallTreatment", {"dynamic", "adami"}, "dynamic") == "adami"
-                          ? WallTreatment::adami
-                          : WallTreatment::dynamic;
-    if (d.found("wallTreatment")) d.subDict("wallTreatment").checkNoUnknownKeys();
+    s.wallTreatment = selectModel(d, "wallTreatment", wallTreatments(), "dynamic");
+    s.timeIntegration = selectModel(d, "timeIntegration", timeIntegrators(), "predictorCorrector");
+
+    // The Shepard filter on the state (densityReinitialisation { type shepard; interval 30; }).
+    s.densityReinitialisation.enabled = modelType(d, "densityReinitialisation", {"shepard", "none"}, "none") != "none";
+    if (d.found("densityReinitialisation"))
+    {
+        const Dictionary& sd = d.subDict("densityReinitialisation");
+        if (s.densityReinitialisation.enabled)
+        {
+            s.densityReinitialisation.interval = sd.getOrDefault<int>("interval", 30);
+            if (!(s.densityReinitialisation.interval >= 1)) sd.error("interval", "must be at least 1 (steps)");
+        }
+        sd.checkNoUnknownKeys();
+    }
 
     // Sound speed and time step.
     if (d.found("soundSpeed"))
@@ -223,7 +330,11 @@ std::string SphSchemes::summary() const
         os << "xu, coefficient " << shifting.coefficient << (shifting.shiftFreeSurface ? ", free surface too" : "");
     else
         os << "none";
-    os << "\n    wallTreatment                 " << (wallTreatment == WallTreatment::dynamic ? "dynamic" : "adami")
+    os << "\n    wallTreatment                 " << wallTreatment->describe()
+       << "\n    timeIntegration               " << timeIntegration->typeName()
+       << "\n    densityReinitialisation       "
+       << (densityReinitialisation.enabled ? "shepard, every " + std::to_string(densityReinitialisation.interval) + " steps"
+                                           : std::string("none"))
        << "\n    soundSpeed                    " << soundSpeed.coefficient << " x " << soundSpeed.reference
        << "\n    timeStep                      CFL " << timeStep.CFL << " with c0 + " << timeStep.velocity
        << "\n    gradient factors              "
@@ -240,21 +351,11 @@ void SphSchemes::chooseFor(std::size_t particles)
     else gradientFactors = ComputedGradientFactors{};
 }
 
-KernelChoice makeKernel(const SphSchemes& s, double h)
-{
-    if (s.kernelName == "wendlandC2") return WendlandC2Kernel(h);
-    return QuinticKernel(h);
-}
+KernelChoice makeKernel(const SphSchemes& s, double h) { return kernels().make(s.kernelName, h); }
 
 ViscosityChoice makeViscosity(const SphSchemes& s, double h, double nu)
 {
-    const double eta2 = 0.01 * h * h;
-    LaminarViscosity laminar{nu, eta2};
-    ArtificialViscosity artificial{s.artificialAlpha, h, eta2};
-    if (s.viscosityName == "none") return NoViscosity{};
-    if (s.viscosityName == "artificial") return artificial;
-    if (s.viscosityName == "laminarArtificial") return LaminarArtificialViscosity{laminar, artificial};
-    return laminar;
+    return viscosities().make(s.viscosityName, ViscosityParameters{s.artificialAlpha, h, nu});
 }
 
 } // namespace swf

@@ -34,6 +34,7 @@
 // grow spurious velocities in still water). Any entry overrides its preset; an absent entry takes
 // the preset's choice; `type none` builds nothing.
 
+#include <memory>
 #include <string>
 #include <variant>
 
@@ -43,7 +44,10 @@
 #include "gradientCorrection.H"
 #include "gradientFactors.H"
 #include "kernel.H"
+#include "registry.H"
+#include "timeIntegrator.H"
 #include "viscosity.H"
+#include "wallTreatment.H"
 
 namespace swf {
 
@@ -54,7 +58,6 @@ using DensityFilterChoice = std::variant<ShepardDensityFilter, NoDensityFilter>;
 using DensityDiffusionChoice = std::variant<NoDensityDiffusion, FourtakasDensityDiffusion>;
 
 enum class MassRule { constant, numberDensity };
-enum class WallTreatment { dynamic, adami };
 enum class EpsilonUnits { dxInMetres, dimensionless };
 
 struct FreeSurfaceScheme
@@ -78,6 +81,14 @@ struct ShiftingScheme
     double coefficient = 0.04;        // beta of physics.md eq. 17
     bool shiftFreeSurface = false;
     double fullSupportFraction = 0.65;   // spare particles with N_i < this * max_k N_k
+};
+
+// The Shepard filter (eq. 15) applied to the state itself every `interval` steps, after
+// the step (as DualSPHysics' and Colagrossi & Landrini's periodic reinitialisation).
+struct DensityReinitialisationScheme
+{
+    bool enabled = false;
+    int interval = 30;
 };
 
 struct SoundSpeedScheme
@@ -109,12 +120,16 @@ struct SphSchemes
     FreeSurfaceScheme freeSurface;
     FreeSurfaceCorrectionScheme freeSurfaceCorrection;
     ShiftingScheme shifting;
-    WallTreatment wallTreatment = WallTreatment::dynamic;
+    std::shared_ptr<const WallTreatment> wallTreatment;        // set by read()
+    std::shared_ptr<const TimeIntegrator> timeIntegration;     // set by read()
+    DensityReinitialisationScheme densityReinitialisation;
     SoundSpeedScheme soundSpeed;
     TimeStepScheme timeStep;
     double densityMin = 0.8, densityMax = 1.2;
     GradientFactorChoice gradientFactors = CachedGradientFactors{};
     bool gradientFactorsAuto = true;    // chosen by chooseFor() from the particle count
+
+    SphSchemes();     // dynamic walls and the predictor-corrector until read() says otherwise
 
     // Reads system/sphSchemes; refuses unknown names and combinations that cannot work.
     static SphSchemes read(const Dictionary& dict);
@@ -129,5 +144,16 @@ struct SphSchemes
 // The kernel and viscosity objects for a given h and nu (built once at start).
 KernelChoice makeKernel(const SphSchemes& s, double h);
 ViscosityChoice makeViscosity(const SphSchemes& s, double h, double nu);
+
+// The registries of the model families (sphSchemes.C, the one file that maps names to
+// types): one add() line per model.
+struct ViscosityParameters
+{
+    double alpha = 0.01, h = 1, nu = 1e-6;
+};
+const Registry<KernelChoice(double h)>& kernels();
+const Registry<ViscosityChoice(const ViscosityParameters&)>& viscosities();
+const Registry<std::shared_ptr<const WallTreatment>(const Dictionary&)>& wallTreatments();
+const Registry<std::shared_ptr<const TimeIntegrator>(const Dictionary&)>& timeIntegrators();
 
 } // namespace swf

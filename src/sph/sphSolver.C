@@ -6,7 +6,9 @@
 
 #include "freeSurface.H"
 #include "pairPasses.H"
+#include "runTime.H"
 #include "shifting.H"
+#include "timeIntegrator.H"
 #include "wallTreatment.H"
 
 namespace swf {
@@ -35,12 +37,6 @@ double soundSpeed(const SphSchemes& s, const PhysicalProperties& props)
     return s.soundSpeed.coefficient * s.soundSpeed.speed;
 }
 
-const char* SphSolver::phaseName(int p)
-{
-    static const char* names[] = {"neighbour search", "kernel sums", "forces", "corrections", "integration"};
-    return names[p];
-}
-
 SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const PhysicalProperties& props,
                      std::vector<std::unique_ptr<BodyMotion>> bodies)
     : P_(particles), schemes_(schemes), props_(props), bodies_(std::move(bodies))
@@ -61,7 +57,7 @@ SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const Ph
         dd->gOverB = props_.rho0 * std::hypot(props_.gx, props_.gz) / eos_.B;
         dd->invGamma = 1.0 / eos_.gamma;
     }
-    f_.resize(P_.size(), schemes_.wallTreatment != WallTreatment::dynamic, needsSoundSpeed(viscosity_));
+    f_.resize(P_.size(), schemes_.wallTreatment->ghostVelocities(), needsSoundSpeed(viscosity_));
 
     // The domain: the boundary particles' box, with room above for splashes.
     double xmin = 1e300, xmax = -1e300, zmin = 1e300, zmax = -1e300;
@@ -79,16 +75,142 @@ SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const Ph
     domainXmax_ = xmax + margin;
     domainZmin_ = zmin - margin;
     domainZmax_ = zmax + std::max(margin, zmax - zmin);
+    buildStages();
 }
+
+SphSolver::~SphSolver() = default;
 
 double SphSolver::support() const
 {
     return std::visit([](const auto& k) { return k.support(); }, kernel_);
 }
 
-void SphSolver::addTime(Phase p, Clock::time_point since)
+std::size_t SphSolver::timer(const std::string& name)
 {
-    phaseSeconds_[p] += std::chrono::duration<double>(Clock::now() - since).count();
+    for (std::size_t k = 0; k < timers_.size(); ++k)
+        if (timers_[k].first == name) return k;
+    timers_.emplace_back(name, 0.0);
+    return timers_.size() - 1;
+}
+
+void SphSolver::addTime(std::size_t t, Clock::time_point since)
+{
+    timers_[t].second += std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+std::vector<std::pair<std::string, double>> SphSolver::profile() const
+{
+    std::vector<std::pair<std::string, double>> p;
+    for (const auto& t : timers_)
+        if (t.second > 0) p.push_back(t);
+    return p;
+}
+
+void SphSolver::addStage(std::unique_ptr<Stage> stage)
+{
+    if (steps_ > 0) throw std::logic_error("SphSolver::addStage after the first step");
+    added_.push_back(std::move(stage));
+    buildStages();
+}
+
+void SphSolver::runHook(StageHook hook, StepContext& step)
+{
+    for (auto& s : added_)
+        if (s->hook() == hook) s->run(step);
+}
+
+// The step of the paper (physics.md sec. 5), stage by stage; the hooks run the stages
+// of constant/sphModels. What a model that is off would do is not in the list.
+void SphSolver::buildStages()
+{
+    stages_.clear();
+    const auto add = [&](const std::string& name, std::function<void(StepContext&)> run) {
+        stages_.push_back({name, std::move(run), timer(name)});
+    };
+    const auto hook = [&](StageHook h) {
+        for (auto& s : added_)
+            if (s->hook() == h)
+            {
+                Stage* stage = s.get();
+                add(stage->name(), [stage](StepContext& c) { stage->run(c); });
+            }
+    };
+    const TimeIntegrator& integrator = *schemes_.timeIntegration;
+
+    add("neighbourSearch", [this](StepContext&) { searchNeighbours(); });
+    hook(StageHook::beforeStep);
+    timerKernelSums_ = timer("kernelSums");
+    timerBoundary_ = timer("boundary");
+    timerForces_ = timer("forces");
+    // The rates time their own parts; the afterForces stages run inside them (once per
+    // evaluation) and are timed together.
+    const std::size_t hooksTimer = timer("afterForces stages");
+    const auto ratesAndHooks = [this, hooksTimer](StepContext& c, bool filter, double tEval) {
+        evaluateRates(filter);
+        c.tEval = tEval;
+        const auto t0 = Clock::now();
+        for (auto& s : added_)
+            if (s->hook() == StageHook::afterForces) s->run(c);
+        addTime(hooksTimer, t0);
+    };
+    stages_.push_back({"rates", [=](StepContext& c) { ratesAndHooks(c, false, c.t); }, hooksTimer});
+    add("predict", [this, &integrator](StepContext& c) {
+        // Bound on a particle's motion in this step (shifting moves it far less), for the next search.
+        lastStepMotion_ = 1.5 * maxSpeed() * c.dt;
+        integrator.predict(*this, c.dt);
+        moveBodies(c.t + 0.5 * c.dt);
+    });
+    stages_.push_back({"ratesFiltered", [=](StepContext& c) { ratesAndHooks(c, true, c.t + 0.5 * c.dt); },
+                       hooksTimer});
+    add("correct", [this, &integrator](StepContext& c) { integrator.correct(*this, c.dt); });
+    hook(StageHook::afterCorrector);
+    if (schemes_.freeSurfaceCorrection.enabled)
+        add("freeSurfaceVelocityCorrection", [this](StepContext&) {
+            const double epsilon = schemes_.freeSurfaceCorrection.factor(dx_);
+            std::visit([&](const auto& kernel) { correctFreeSurfaceVelocity(kernel, neighbours_, P_, f_, epsilon); },
+                       kernel_);
+        });
+    add("positions", [this, &integrator](StepContext& c) {
+        integrator.updatePositions(*this, c.dt);
+        moveBodies(c.t + c.dt);
+    });
+    if (schemes_.shifting.enabled)
+        add("shifting", [this](StepContext& c) {
+            shiftParticles(neighbours_, P_, f_, support(), schemes_.shifting.coefficient, maxSpeed(), c.dt,
+                           schemes_.shifting.shiftFreeSurface, schemes_.shifting.fullSupportFraction * double(nMax_));
+        });
+    if (schemes_.densityReinitialisation.enabled)
+        add("densityReinitialisation", [this](StepContext&) {
+            if ((steps_ + 1) % schemes_.densityReinitialisation.interval == 0) reinitialiseDensity();
+        });
+    hook(StageHook::afterStep);
+}
+
+std::vector<std::string> SphSolver::stageNames() const
+{
+    std::vector<std::string> names;
+    for (const auto& s : stages_) names.push_back(s.name);
+    return names;
+}
+
+double SphSolver::step(RunTime& runTime)
+{
+    StepContext c{*this, P_, f_, runTime.value(), 0.0, runTime.value()};
+    bool dtChosen = false;
+    for (auto& stage : stages_)
+    {
+        // The step size is known once the rates of t^n are (the force limit reads a^n).
+        if (!dtChosen && stage.name == "predict")
+        {
+            c.dt = runTime.adjustDeltaT(stableDeltaT());
+            dtChosen = true;
+        }
+        const auto t0 = Clock::now();
+        stage.run(c);
+        if (stage.name != "rates" && stage.name != "ratesFiltered") addTime(stage.timer, t0);
+    }
+    ++steps_;
+    return c.dt;
 }
 
 void SphSolver::setHydrostaticState()
@@ -112,7 +234,6 @@ void SphSolver::setHydrostaticState()
 
 void SphSolver::searchNeighbours()
 {
-    const auto t0 = Clock::now();
     if (!rebuild_)
     {
         // A pair can close in by twice the largest displacement since the search, and the
@@ -135,25 +256,13 @@ void SphSolver::searchNeighbours()
         rebuild_ = false;
         ++builds_;
     }
-    addTime(neighbourSearch, t0);
 }
 
 void SphSolver::updatePressure()
 {
-    const bool dynamicWalls = schemes_.wallTreatment == WallTreatment::dynamic;
-    const double rho0 = props_.rho0;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < P_.size(); ++i)
-    {
         if (P_.type[i] == fluidType) P_.p[i] = eos_.pressure(P_.rho[i]);
-        else if (dynamicWalls)
-        {
-            // A dynamic wall particle never pulls (as in DualSPHysics): below rho0 its
-            // negative pressure would suck fluid through the wall.
-            P_.rho[i] = std::max(P_.rho[i], rho0);
-            P_.p[i] = eos_.pressure(P_.rho[i]);
-        }
-    }
 }
 
 void SphSolver::updateMass()
@@ -174,140 +283,58 @@ void SphSolver::evaluateRates(bool filterDensity)
                 kernel, neighbours_, P_, f_);
         },
         kernel_, filter, schemes_.gradientFactors);
-    const bool dynamicWalls = schemes_.wallTreatment == WallTreatment::dynamic;
-    if (filterDensity && std::holds_alternative<ShepardDensityFilter>(schemes_.densityFilter))
-    {
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < P_.size(); ++i)
-            if (dynamicWalls || P_.type[i] == fluidType) P_.rho[i] = f_.rhoFiltered[i];
-    }
+    if (filterDensity && std::holds_alternative<ShepardDensityFilter>(schemes_.densityFilter)) takeFilteredDensity();
     freeSurfaceCount_ = schemes_.freeSurface.detect ? detectFreeSurface(P_, f_, nMax_, schemes_.freeSurface.threshold) : 0;
     if (!schemes_.freeSurface.detect) std::fill(f_.freeSurface.begin(), f_.freeSurface.end(), 0);
-    addTime(kernelSums, t0);
+    addTime(timerKernelSums_, t0);
 
     t0 = Clock::now();
     updateMass();
     updatePressure();
-    if (!dynamicWalls)
-    {
-        std::copy(P_.u.begin(), P_.u.end(), f_.uVisc.begin());
-        std::copy(P_.w.begin(), P_.w.end(), f_.wVisc.begin());
-        const auto bodyAcceleration = [&](std::size_t i, double& ax, double& az) {
-            ax = az = 0;
-            for (const auto& b : bodies_)
-                if (P_.bodyId[i] == b->bodyId())
-                {
-                    // Body accelerations are evaluated at the body's current pose time; the
-                    // motion is prescribed, so its kinematics are exact at any t.
-                    const auto k = b->kinematics(P_.x0[i], P_.z0[i], bodyTime_);
-                    ax = k.ax;
-                    az = k.az;
-                }
-        };
-        std::visit([&](const auto& kernel) {
-            extrapolateWallPressure(kernel, neighbours_, P_, f_, eos_, props_.gx, props_.gz, bodyAcceleration);
-        }, kernel_);
-    }
+    schemes_.wallTreatment->apply(*this);
     if (needsSoundSpeed(viscosity_))
     {
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < P_.size(); ++i) f_.c[i] = eos_.soundSpeed(P_.rho[i]);
     }
-    addTime(corrections, t0);
+    addTime(timerBoundary_, t0);
 
     t0 = Clock::now();
     if (auto* c = std::get_if<BonetLokCorrection>(&schemes_.gradientCorrection))
         c->minNeighbours = c->fullSupportFraction * double(nMax_);
+    const bool boundaryContinuity = schemes_.wallTreatment->integratesDensity();
     std::visit(
         [&](const auto& kernel, const auto& correction, const auto& viscosity, const auto& diffusion, auto factors) {
             pairPasses::forces<decltype(factors)>(kernel, correction, viscosity, diffusion, neighbours_, P_, f_,
-                                                  props_.gx, props_.gz, dynamicWalls);
+                                                  props_.gx, props_.gz, boundaryContinuity);
         },
         kernel_, schemes_.gradientCorrection, viscosity_, schemes_.densityDiffusion, schemes_.gradientFactors);
-    addTime(forces, t0);
+    addTime(timerForces_, t0);
+}
+
+void SphSolver::takeFilteredDensity()
+{
+    const bool boundaryDensity = schemes_.wallTreatment->integratesDensity();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < P_.size(); ++i)
+        if (boundaryDensity || P_.type[i] == fluidType) P_.rho[i] = f_.rhoFiltered[i];
+}
+
+void SphSolver::reinitialiseDensity()
+{
+    std::visit(
+        [&](const auto& kernel) {
+            pairPasses::kernelSums<std::decay_t<decltype(kernel)>, ShepardDensityFilter, ComputedGradientFactors>(
+                kernel, neighbours_, P_, f_);
+        },
+        kernel_);
+    takeFilteredDensity();
 }
 
 void SphSolver::moveBodies(double t)
 {
     bodyTime_ = t;
     for (const auto& b : bodies_) b->move(P_, t);
-}
-
-void SphSolver::predict(double t, double dt)
-{
-    const auto t0 = Clock::now();
-    // Bound on a particle's motion in this step (shifting moves it far less), for the next search.
-    lastStepMotion_ = 1.5 * maxSpeed() * dt;
-    const bool dynamicWalls = schemes_.wallTreatment == WallTreatment::dynamic;
-    const double half = 0.5 * dt;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < P_.size(); ++i)
-    {
-        f_.uOld[i] = P_.u[i];
-        f_.wOld[i] = P_.w[i];
-        f_.rhoOld[i] = P_.rho[i];
-        if (P_.type[i] == fluidType)
-        {
-            P_.u[i] += half * f_.ax[i];
-            P_.w[i] += half * f_.az[i];
-            P_.x[i] += half * P_.u[i];
-            P_.z[i] += half * P_.w[i];
-        }
-        if (dynamicWalls || P_.type[i] == fluidType) P_.rho[i] += half * f_.drhodt[i];
-    }
-    moveBodies(t + half);
-    addTime(integration, t0);
-}
-
-void SphSolver::correct(double dt)
-{
-    const auto t0 = Clock::now();
-    const bool dynamicWalls = schemes_.wallTreatment == WallTreatment::dynamic;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < P_.size(); ++i)
-    {
-        if (P_.type[i] == fluidType)
-        {
-            P_.u[i] = f_.uOld[i] + dt * f_.ax[i];
-            P_.w[i] = f_.wOld[i] + dt * f_.az[i];
-        }
-        if (dynamicWalls || P_.type[i] == fluidType) P_.rho[i] = f_.rhoOld[i] + dt * f_.drhodt[i];
-    }
-    addTime(integration, t0);
-}
-
-void SphSolver::correctFreeSurfaceVelocity()
-{
-    if (!schemes_.freeSurfaceCorrection.enabled) return;
-    const auto t0 = Clock::now();
-    const double epsilon = schemes_.freeSurfaceCorrection.factor(dx_);
-    std::visit([&](const auto& kernel) { swf::correctFreeSurfaceVelocity(kernel, neighbours_, P_, f_, epsilon); },
-               kernel_);
-    addTime(corrections, t0);
-}
-
-void SphSolver::updatePositions(double t, double dt)
-{
-    const auto t0 = Clock::now();
-    const double half = 0.5 * dt;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < P_.size(); ++i)
-        if (P_.type[i] == fluidType)
-        {
-            P_.x[i] += half * P_.u[i];
-            P_.z[i] += half * P_.w[i];
-        }
-    moveBodies(t + dt);
-    addTime(integration, t0);
-}
-
-void SphSolver::shift(double dt)
-{
-    if (!schemes_.shifting.enabled) return;
-    const auto t0 = Clock::now();
-    shiftParticles(neighbours_, P_, f_, support(), schemes_.shifting.coefficient, maxSpeed(), dt,
-                   schemes_.shifting.shiftFreeSurface, schemes_.shifting.fullSupportFraction * double(nMax_));
-    addTime(corrections, t0);
 }
 
 double SphSolver::maxSpeed() const

@@ -1,11 +1,28 @@
 #pragma once
-// The weakly compressible SPH solver of the regular-wave tank (physics.md sec. 5):
-// the particle state, the method's choices, and the sub-steps of one time step of
-// the predictor-corrector scheme (eq. 18), each a named member so that the
-// application's loop reads like the paper's algorithm.
+// The weakly compressible SPH solver of the regular-wave tank (physics.md sec. 5): the
+// particle state, the method's choices, and one time step as an ordered list of named
+// stages (step()), so that the step reads like the paper's algorithm and a case adds a
+// stage (constant/sphModels, stage.H) without editing it.
+//
+// The stages of a step, in order (those of a model that is off are not in the list):
+//   neighbourSearch       cell sort and neighbour list on r^n (kept while every particle
+//                         moved < skin/2)
+//   <beforeStep hooks>
+//   rates                 kernel sums (V, N, L), free surface, mass, boundary (wall
+//                         treatment), p, forces: drho/dt^n, a^n      <afterForces hooks>
+//   deltaT                CFL and force limits; the run control's adjustment
+//   predict               the time integrator's half step; bodies to t + dt/2
+//   rates (filtered)      the same at n+1/2, with the density filter   <afterForces hooks>
+//   correct               v, rho to n+1                                 <afterCorrector hooks>
+//   freeSurfaceVelocityCorrection   eq. 16
+//   positions             r^(n+1); bodies to t + dt
+//   shifting              eq. 17
+//   densityReinitialisation   the Shepard filter applied to the state, every N steps
+//   <afterStep hooks>
 
 #include <array>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,8 +34,11 @@
 #include "particleSet.H"
 #include "sphFields.H"
 #include "sphSchemes.H"
+#include "stage.H"
 
 namespace swf {
+
+class RunTime;
 
 struct PhysicalProperties
 {
@@ -43,6 +63,7 @@ class SphSolver
 public:
     SphSolver(ParticleSet& particles, const SphSchemes& schemes, const PhysicalProperties& props,
               std::vector<std::unique_ptr<BodyMotion>> bodies);
+    ~SphSolver();
 
     // Fresh start: hydrostatic density and pressure below the still-water level, and
     // masses rho dx^2 (no start-up shock).
@@ -50,20 +71,24 @@ public:
     // Put the bodies at their pose of time t (start and restart).
     void initialiseBodies(double t) { moveBodies(t); }
 
-    // -- The sub-steps of one step (physics.md sec. 5) --------------------------------
-    void searchNeighbours();                    // 1. cell sort and neighbour list on r^n
-                                                //    (kept while every particle moved < skin/2)
+    // Adds a stage at its hook (before the first step).
+    void addStage(std::unique_ptr<Stage> stage);
+
+    // One time step from t = runTime.value(): every stage in order. The step size is
+    // the stable step adjusted by the run control (write times, end time); returns it.
+    double step(RunTime& runTime);
+
+    // The stage names in order, with their hooks, for the log.
+    std::vector<std::string> stageNames() const;
+
+    // -- The sub-steps the stages call (public for tests and for stages) -----------------
+    void searchNeighbours();
     // The next searchNeighbours() rebuilds: after a write, so that a restart from that
     // time and the run that goes on sort and search alike (bit-identical restarts).
     void requestNeighbourRebuild() { rebuild_ = true; }
     long neighbourBuilds() const { return builds_; }
-    void evaluateRates(bool filterDensity);     // 2-3 / 5. V, L, free surface, p, drho/dt, dv/dt
-    void predict(double t, double dt);          // 4. v, r, rho to n+1/2; bodies to t + dt/2
-    void correct(double dt);                    // 6. v, rho to n+1
-    void correctFreeSurfaceVelocity();          // 7. eq. 16 on flagged particles
-    void updatePositions(double t, double dt);  // 8. r^(n+1); bodies to t + dt
-    void shift(double dt);                      // 9. eq. 17
-
+    void evaluateRates(bool filterDensity);     // V, L, free surface, p, drho/dt, dv/dt
+    void moveBodies(double t);
     // Stable step: CFL h / (c0 + celerity or vmax), and 0.25 sqrt(h / |a|max).
     double stableDeltaT() const;
 
@@ -76,23 +101,37 @@ public:
     double totalFluidMass() const;
     std::size_t freeSurfaceCount() const { return freeSurfaceCount_; }
     std::size_t pairCount() const { return neighbours_.pairs(); }
+    std::uint32_t largestNeighbourCount() const { return nMax_; }
 
     double c0() const { return eos_.c0; }
     double h() const { return h_; }
+    double dx() const { return dx_; }
     double support() const;
+    double bodyTime() const { return bodyTime_; }
     const TaitEquationOfState& eos() const { return eos_; }
+    const KernelChoice& kernel() const { return kernel_; }
+    const NeighbourList& neighbours() const { return neighbours_; }
     const ParticleSet& particles() const { return P_; }
     const SphFields& fields() const { return f_; }
     const SphSchemes& schemes() const { return schemes_; }
     const std::vector<std::unique_ptr<BodyMotion>>& bodies() const { return bodies_; }
     const PhysicalProperties& properties() const { return props_; }
+    // The state itself, for the wall treatment, the time integrator and the stages.
+    ParticleSet& particlesForUpdate() { return P_; }
+    SphFields& fieldsForUpdate() { return f_; }
 
-    // Wall-clock seconds per phase, for the end-of-run profile.
-    enum Phase { neighbourSearch, kernelSums, forces, corrections, integration, nPhases };
-    static const char* phaseName(int p);
-    const std::array<double, nPhases>& phaseSeconds() const { return phaseSeconds_; }
+    // Wall-clock seconds per stage (the rates split into kernel sums, boundary and
+    // forces), for the end-of-run profile.
+    std::vector<std::pair<std::string, double>> profile() const;
 
 private:
+    struct NamedStage
+    {
+        std::string name;
+        std::function<void(StepContext&)> run;
+        std::size_t timer;                      // index into timers_
+    };
+
     ParticleSet& P_;
     SphSchemes schemes_;
     PhysicalProperties props_;
@@ -107,17 +146,26 @@ private:
     std::uint32_t nMax_ = 0;
     std::size_t freeSurfaceCount_ = 0;
     double domainXmin_ = 0, domainXmax_ = 0, domainZmin_ = 0, domainZmax_ = 0;
-    std::array<double, nPhases> phaseSeconds_{};
     double bodyTime_ = 0;               // time of the bodies' current pose
     bool rebuild_ = true;
     double lastStepMotion_ = 0;
     long builds_ = 0;
+    long steps_ = 0;
     std::vector<double> xBuild_, zBuild_;   // positions at the last neighbour search
 
-    void moveBodies(double t);
+    std::vector<std::unique_ptr<Stage>> added_;          // from constant/sphModels or addStage
+    std::vector<NamedStage> stages_;                     // the step, in order
+    std::vector<std::pair<std::string, double>> timers_;
+    std::size_t timerKernelSums_ = 0, timerBoundary_ = 0, timerForces_ = 0;
+
+    void buildStages();
+    void runHook(StageHook hook, StepContext& step);
+    std::size_t timer(const std::string& name);
+    void addTime(std::size_t timer, std::chrono::steady_clock::time_point since);
     void updatePressure();
     void updateMass();
-    void addTime(Phase p, std::chrono::steady_clock::time_point since);
+    void takeFilteredDensity();       // rho = rho^ (the Shepard filter's)
+    void reinitialiseDensity();       // the filter applied to the state
 };
 
 // c0 from the choice of system/sphSchemes (coefficient x reference speed).

@@ -32,6 +32,9 @@ ProgressLog::ProgressLog(std::ostream& os, const SphCase& tank, const SphSolver&
         << P.count(ParticleType::wall) << ", body " << P.count(ParticleType::body) << "), dx = " << P.dx
         << " m, h = " << solver.h() << " m, support " << solver.support() << " m\n";
     os_ << "Schemes (system/sphSchemes)\n" << tank.schemes.summary();
+    os_ << "Step (SphSolver::step):";
+    for (const auto& name : solver.stageNames()) os_ << " " << name;
+    os_ << "\n";
     for (const auto& b : solver.bodies()) b->report(os_);
     const double g = std::hypot(tank.properties.gx, tank.properties.gz);
     const double c0 = solver.c0();
@@ -115,13 +118,13 @@ void ProgressLog::finish() const
         << pairs * double(steps_) / std::max(wall, 1e-9) << " pair interactions/s; peak memory "
         << peakBytes / (1024 * 1024) << " MiB, " << peakBytes / std::max<double>(1, double(n)) << " bytes per particle\n";
     double total = 0;
-    for (double s : solver_.phaseSeconds()) total += s;
-    os_ << "Time per phase:\n";
-    for (int p = 0; p < SphSolver::nPhases; ++p)
-        os_ << "    " << std::left << std::setw(18) << SphSolver::phaseName(p) << std::right << std::setw(8)
-            << std::setprecision(3) << solver_.phaseSeconds()[std::size_t(p)] << " s  " << std::setw(5)
-            << std::setprecision(3) << 100 * solver_.phaseSeconds()[std::size_t(p)] / std::max(wall, 1e-9) << " %\n";
-    os_ << "    " << std::left << std::setw(18) << "other (output...)" << std::right << std::setw(8)
+    for (const auto& [name, seconds] : solver_.profile()) total += seconds;
+    os_ << "Time per stage:\n";
+    for (const auto& [name, seconds] : solver_.profile())
+        os_ << "    " << std::left << std::setw(30) << name << std::right << std::setw(8) << std::setprecision(3)
+            << seconds << " s  " << std::setw(5) << std::setprecision(3) << 100 * seconds / std::max(wall, 1e-9)
+            << " %\n";
+    os_ << "    " << std::left << std::setw(30) << "other (output...)" << std::right << std::setw(8)
         << std::setprecision(3) << wall - total << " s\n";
 }
 

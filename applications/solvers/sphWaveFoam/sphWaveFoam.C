@@ -1,6 +1,7 @@
 // sphWaveFoam: weakly compressible SPH solver for numerical wave tanks with a flap
 // wavemaker (physics.md; Ozbulut, "Modeling of a numerical regular wave generator tank
-// by SPH"). The loop below is the paper's section 2.4, one line per sub-step.
+// by SPH"). The loop below is the paper's section 2.4: a step, the checks, the function
+// objects, the writes.
 //
 //   sphWaveFoam [-case DIR]
 //
@@ -46,16 +47,12 @@ int main(int argc, char** argv)
 
         while (runTime.running())
         {
-            const double t = runTime.value();
-            solver->searchNeighbours();                   // cell list on r^n
-            solver->evaluateRates(false);                 // V, L, free surface, p^n, drho/dt^n, a^n
-            const double dt = runTime.adjustDeltaT(solver->stableDeltaT());
-            solver->predict(t, dt);                       // v, r, rho to n+1/2; wavemaker to t + dt/2
-            solver->evaluateRates(true);                  // Shepard filter, p, a^(n+1/2)
-            solver->correct(dt);                          // v, rho to n+1
-            solver->correctFreeSurfaceVelocity();         // eq. 16
-            solver->updatePositions(t, dt);               // r^(n+1); wavemaker to t + dt
-            solver->shift(dt);                            // eq. 17
+            // One step of the paper's algorithm (SphSolver::step, physics.md sec. 5):
+            // neighbour search; kernel sums, free surface, boundary, forces at t^n;
+            // predict to t + dt/2 with the wavemaker; the same with the density filter;
+            // correct to t + dt; free-surface velocity correction; positions and the
+            // wavemaker at t + dt; shifting. The log lists the stages of this case.
+            const double dt = solver->step(runTime);
             runTime.advance(dt);
 
             if (const BlowUp b = solver->check(); b.happened)

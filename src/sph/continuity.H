@@ -1,0 +1,51 @@
+#pragma once
+// Continuity (physics.md eq. 10), a term of the force pass (pairLoop.H):
+//   drho_i/dt = sum_j m_j v_ij . grad~_i W_ij,   grad~ = L_i grad (eq. 13)
+// L_i is the same for all of i's pairs, so the pairs are summed with the plain gradient
+// g_ij = F_ij r_ij and L_i is applied to the sums:
+//   drho_i/dt = Lxx Sxx + Lxz Sxz + Lzz Szz,
+//   Sxx = sum m_j u_ij gx,  Szz = sum m_j w_ij gz,  Sxz = sum m_j (u_ij gz + w_ij gx)
+// (Sxz only with the correction: without it L is the identity).
+
+#include "gradientCorrection.H"
+#include "pairLoop.H"
+
+namespace swf {
+
+template<bool Corrected>
+struct ContinuityTerm
+{
+    static constexpr int sums = Corrected ? 3 : 2;
+    const double* u = nullptr;
+    const double* w = nullptr;
+    const double* m = nullptr;
+    double* drhodt = nullptr;
+
+    struct Local
+    {
+        const double* __restrict u;
+        const double* __restrict w;
+        const double* __restrict m;
+        double ui, wi;
+        void start(double* s) const
+        {
+            for (int k = 0; k < sums; ++k) s[k] = 0;
+        }
+        void pair(double* s, const Pair& p) const
+        {
+            const double gX = p.F * p.ex, gZ = p.F * p.ez;
+            const double du = ui - u[p.j], dw = wi - w[p.j], mj = m[p.j];
+            s[0] += mj * du * gX;
+            s[1] += mj * dw * gZ;
+            if constexpr (Corrected) s[2] += mj * (du * gZ + dw * gX);
+        }
+    };
+    Local at(std::size_t i) const { return {u, w, m, u[i], w[i]}; }
+    void finish(std::size_t i, const double* s, const CorrectionMatrix& L) const
+    {
+        if constexpr (Corrected) drhodt[i] = L.xx * s[0] + L.xz * s[2] + L.zz * s[1];
+        else drhodt[i] = s[0] + s[1];
+    }
+};
+
+} // namespace swf
