@@ -69,6 +69,21 @@ std::unique_ptr<SphSolver> SphCase::makeSolver()
                       ", or make it a wall in system/blockParticlesDict");
         }
     auto solver = std::make_unique<SphSolver>(particles, schemes, properties, std::move(bodies));
+    // The stages a case adds to the step (stage.H), one entry each.
+    const auto modelsPath = caseDir / "constant" / "sphModels";
+    if (std::filesystem::exists(modelsPath))
+    {
+        const Dictionary models = Dictionary::read(modelsPath);
+        for (const auto& name : models.keys())
+        {
+            if (!models.isDict(name))
+                models.error(name, "a stage is a dictionary: " + name + " { type ...; }; valid types: " +
+                                       [] { std::string s; for (const auto& n : stageRegistry().names()) s += n + " "; return s; }());
+            const Dictionary& d = models.subDict(name);
+            solver->addStage(stageRegistry().select(d, "type", "", name, d, *solver));
+        }
+        models.checkNoUnknownKeys();
+    }
     if (!restart) solver->setHydrostaticState();
     solver->initialiseBodies(runTime->value());
     return solver;

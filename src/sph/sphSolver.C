@@ -80,6 +80,11 @@ SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const Ph
 
 SphSolver::~SphSolver() = default;
 
+IntegrationState SphSolver::integrationState()
+{
+    return IntegrationState::of(P_, f_, schemes_.wallTreatment->integratesDensity());
+}
+
 double SphSolver::support() const
 {
     return std::visit([](const auto& k) { return k.support(); }, kernel_);
@@ -157,12 +162,16 @@ void SphSolver::buildStages()
     add("predict", [this, &integrator](StepContext& c) {
         // Bound on a particle's motion in this step (shifting moves it far less), for the next search.
         lastStepMotion_ = 1.5 * maxSpeed() * c.dt;
-        integrator.predict(*this, c.dt);
+        IntegrationState state = integrationState();
+        integrator.predict(state, c.dt);
         moveBodies(c.t + 0.5 * c.dt);
     });
     stages_.push_back({"ratesFiltered", [=](StepContext& c) { ratesAndHooks(c, true, c.t + 0.5 * c.dt); },
                        hooksTimer});
-    add("correct", [this, &integrator](StepContext& c) { integrator.correct(*this, c.dt); });
+    add("correct", [this, &integrator](StepContext& c) {
+        IntegrationState state = integrationState();
+        integrator.correct(state, c.dt);
+    });
     hook(StageHook::afterCorrector);
     if (schemes_.freeSurfaceCorrection.enabled)
         add("freeSurfaceVelocityCorrection", [this](StepContext&) {
@@ -171,7 +180,8 @@ void SphSolver::buildStages()
                        kernel_);
         });
     add("positions", [this, &integrator](StepContext& c) {
-        integrator.updatePositions(*this, c.dt);
+        IntegrationState state = integrationState();
+        integrator.updatePositions(state, c.dt);
         moveBodies(c.t + c.dt);
     });
     if (schemes_.shifting.enabled)
@@ -195,14 +205,19 @@ std::vector<std::string> SphSolver::stageNames() const
 
 double SphSolver::step(RunTime& runTime)
 {
-    StepContext c{*this, P_, f_, runTime.value(), 0.0, runTime.value()};
+    return step(runTime.value(), [&](double stable) { return runTime.adjustDeltaT(stable); });
+}
+
+double SphSolver::step(double t, const std::function<double(double)>& chooseDeltaT)
+{
+    StepContext c{*this, P_, f_, t, 0.0, t};
     bool dtChosen = false;
     for (auto& stage : stages_)
     {
         // The step size is known once the rates of t^n are (the force limit reads a^n).
         if (!dtChosen && stage.name == "predict")
         {
-            c.dt = runTime.adjustDeltaT(stableDeltaT());
+            c.dt = chooseDeltaT(stableDeltaT());
             dtChosen = true;
         }
         const auto t0 = Clock::now();

@@ -77,6 +77,8 @@ public:
     // One time step from t = runTime.value(): every stage in order. The step size is
     // the stable step adjusted by the run control (write times, end time); returns it.
     double step(RunTime& runTime);
+    // The same from time t, with chooseDeltaT(stable step) giving the step size.
+    double step(double t, const std::function<double(double)>& chooseDeltaT);
 
     // The stage names in order, with their hooks, for the log.
     std::vector<std::string> stageNames() const;
@@ -164,6 +166,7 @@ private:
     void addTime(std::size_t timer, std::chrono::steady_clock::time_point since);
     void updatePressure();
     void updateMass();
+    IntegrationState integrationState();
     void takeFilteredDensity();       // rho = rho^ (the Shepard filter's)
     void reinitialiseDensity();       // the filter applied to the state
 };

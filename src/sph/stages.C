@@ -1,5 +1,7 @@
 #include "stage.H"
 
+#include "stages/uniformBodyForce.H"
+
 namespace swf {
 
 const char* hookName(StageHook hook)
@@ -19,6 +21,9 @@ StageRegistry& stageRegistry()
     // One line per stage type of constant/sphModels.
     static StageRegistry r = [] {
         StageRegistry reg("constant/sphModels type");
+        reg.add("uniformBodyForce", [](const std::string& name, const Dictionary& d, const SphSolver&) {
+            return std::unique_ptr<Stage>(std::make_unique<UniformBodyForce>(name, d));
+        }, "a body force per unit mass on the fluid (afterForces)");
         return reg;
     }();
     return r;

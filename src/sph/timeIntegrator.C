@@ -1,7 +1,7 @@
 #include "timeIntegrator.H"
 
-#include "sphSolver.H"
-#include "wallTreatment.H"
+#include "particleSet.H"
+#include "sphFields.H"
 
 namespace swf {
 
@@ -11,70 +11,70 @@ constexpr std::uint8_t fluidType = std::uint8_t(ParticleType::fluid);
 
 // The half step of both schemes; DriftFirst: the position from v^n (symplectic).
 template<bool DriftFirst>
-void halfStep(SphSolver& solver, double dt)
+void halfStep(IntegrationState& s, double dt)
 {
-    ParticleSet& P = solver.particlesForUpdate();
-    SphFields& f = solver.fieldsForUpdate();
-    const bool boundaryDensity = solver.schemes().wallTreatment->integratesDensity();
     const double half = 0.5 * dt;
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < P.size(); ++i)
+    for (std::size_t i = 0; i < s.n; ++i)
     {
-        f.uOld[i] = P.u[i];
-        f.wOld[i] = P.w[i];
-        f.rhoOld[i] = P.rho[i];
-        if (P.type[i] == fluidType)
+        s.uOld[i] = s.u[i];
+        s.wOld[i] = s.w[i];
+        s.rhoOld[i] = s.rho[i];
+        if (s.type[i] == fluidType)
         {
             if constexpr (DriftFirst)
             {
-                P.x[i] += half * P.u[i];
-                P.z[i] += half * P.w[i];
+                s.x[i] += half * s.u[i];
+                s.z[i] += half * s.w[i];
             }
-            P.u[i] += half * f.ax[i];
-            P.w[i] += half * f.az[i];
+            s.u[i] += half * s.ax[i];
+            s.w[i] += half * s.az[i];
             if constexpr (!DriftFirst)
             {
-                P.x[i] += half * P.u[i];
-                P.z[i] += half * P.w[i];
+                s.x[i] += half * s.u[i];
+                s.z[i] += half * s.w[i];
             }
         }
-        if (boundaryDensity || P.type[i] == fluidType) P.rho[i] += half * f.drhodt[i];
+        if (s.boundaryDensity || s.type[i] == fluidType) s.rho[i] += half * s.drhodt[i];
     }
 }
 
 } // namespace
 
-void PredictorCorrector::predict(SphSolver& solver, double dt) const { halfStep<false>(solver, dt); }
-
-void Symplectic::predict(SphSolver& solver, double dt) const { halfStep<true>(solver, dt); }
-
-void TimeIntegrator::correct(SphSolver& solver, double dt) const
+IntegrationState IntegrationState::of(ParticleSet& P, SphFields& f, bool boundaryDensity)
 {
-    ParticleSet& P = solver.particlesForUpdate();
-    const SphFields& f = solver.fields();
-    const bool boundaryDensity = solver.schemes().wallTreatment->integratesDensity();
+    return {P.size(), P.x.data(), P.z.data(), P.u.data(), P.w.data(), P.rho.data(),
+            f.ax.data(), f.az.data(), f.drhodt.data(), f.uOld.data(), f.wOld.data(), f.rhoOld.data(),
+            P.type.data(), boundaryDensity};
+}
+
+void PredictorCorrector::predict(IntegrationState& s, double dt) const { halfStep<false>(s, dt); }
+
+void Symplectic::predict(IntegrationState& s, double dt) const { halfStep<true>(s, dt); }
+
+void TimeIntegrator::correct(IntegrationState& s, double dt) const
+{
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < P.size(); ++i)
+    for (std::size_t i = 0; i < s.n; ++i)
     {
-        if (P.type[i] == fluidType)
+        if (s.type[i] == fluidType)
         {
-            P.u[i] = f.uOld[i] + dt * f.ax[i];
-            P.w[i] = f.wOld[i] + dt * f.az[i];
+            s.u[i] = s.uOld[i] + dt * s.ax[i];
+            s.w[i] = s.wOld[i] + dt * s.az[i];
         }
-        if (boundaryDensity || P.type[i] == fluidType) P.rho[i] = f.rhoOld[i] + dt * f.drhodt[i];
+        if (s.boundaryDensity || s.type[i] == fluidType) s.rho[i] = s.rhoOld[i] + dt * s.drhodt[i];
     }
 }
 
-void TimeIntegrator::updatePositions(SphSolver& solver, double dt) const
+void TimeIntegrator::updatePositions(IntegrationState& s, double dt) const
 {
-    ParticleSet& P = solver.particlesForUpdate();
     const double half = 0.5 * dt;
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < P.size(); ++i)
-        if (P.type[i] == fluidType)
+    for (std::size_t i = 0; i < s.n; ++i)
+        if (s.type[i] == fluidType)
         {
-            P.x[i] += half * P.u[i];
-            P.z[i] += half * P.w[i];
+            s.x[i] += half * s.u[i];
+            s.z[i] += half * s.w[i];
         }
 }
 

@@ -23,35 +23,52 @@
 #include <memory>
 #include <string>
 
+#include <cstddef>
+#include <cstdint>
+
 namespace swf {
 
-class SphSolver;
+struct ParticleSet;
+struct SphFields;
+
+// The arrays a time integrator updates, over n particles.
+struct IntegrationState
+{
+    std::size_t n = 0;
+    double *x, *z, *u, *w, *rho;
+    const double *ax, *az, *drhodt;     // the rates of the last evaluation
+    double *uOld, *wOld, *rhoOld;       // the state of t^n, kept through the step
+    const std::uint8_t* type;
+    bool boundaryDensity = true;        // boundary particles integrate their density
+
+    static IntegrationState of(ParticleSet& P, SphFields& f, bool boundaryDensity);
+};
 
 class TimeIntegrator
 {
 public:
     virtual ~TimeIntegrator() = default;
     virtual std::string typeName() const = 0;
-    // v, r, rho to n+1/2 (keeping the state of t^n in SphFields' uOld, wOld, rhoOld).
-    virtual void predict(SphSolver& solver, double dt) const = 0;
+    // v, r, rho to n+1/2 (keeping the state of t^n in uOld, wOld, rhoOld).
+    virtual void predict(IntegrationState& s, double dt) const = 0;
     // v, rho to n+1 from the state of t^n and the rates at n+1/2.
-    void correct(SphSolver& solver, double dt) const;
+    void correct(IntegrationState& s, double dt) const;
     // r^(n+1) = r^(n+1/2) + dt/2 v^(n+1).
-    void updatePositions(SphSolver& solver, double dt) const;
+    void updatePositions(IntegrationState& s, double dt) const;
 };
 
 class PredictorCorrector : public TimeIntegrator
 {
 public:
     std::string typeName() const override { return "predictorCorrector"; }
-    void predict(SphSolver& solver, double dt) const override;
+    void predict(IntegrationState& s, double dt) const override;
 };
 
 class Symplectic : public TimeIntegrator
 {
 public:
     std::string typeName() const override { return "symplectic"; }
-    void predict(SphSolver& solver, double dt) const override;
+    void predict(IntegrationState& s, double dt) const override;
 };
 
 } // namespace swf
