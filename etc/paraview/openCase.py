@@ -155,10 +155,7 @@ def setUpView(pvdFile, opts, view=None):
     bar = pv.GetScalarBar(lut, view)
     bar.Title = "velocity magnitude [m/s]" if field == "velocity" else field
     bar.ComponentTitle = ""
-    bar.Orientation = "Horizontal"
     bar.WindowLocation = "Any Location"
-    bar.Position = [0.62, 0.86]
-    bar.ScalarBarLength = 0.33
     bar.TitleColor = bar.LabelColor = [0.1, 0.1, 0.1]
     bar.AutomaticLabelFormat = 0
     bar.LabelFormat = bar.RangeLabelFormat = "%.3g"
@@ -189,6 +186,11 @@ def setUpView(pvdFile, opts, view=None):
     view.CameraPosition = [cx, -10.0 * max(width, height), cz]
     view.CameraViewUp = [0.0, 0.0, 1.0]
     view.CameraParallelScale = 0.5 * max(height * 1.25, width / aspect * 1.05)
+    # The colour bar where the tank leaves room: above a long tank, beside a tall one.
+    if width / (2 * view.CameraParallelScale * aspect) > 0.75:
+        bar.Orientation, bar.Position, bar.ScalarBarLength = "Horizontal", [0.62, 0.86], 0.33
+    else:
+        bar.Orientation, bar.Position, bar.ScalarBarLength = "Vertical", [0.9, 0.12], 0.75
     view.CenterOfRotation = [cx, 0.0, cz]
 
     scene = pv.GetAnimationScene()
