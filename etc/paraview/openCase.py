@@ -188,7 +188,7 @@ def setUpView(pvdFile, opts, view=None):
     view.CameraParallelScale = 0.5 * max(height * 1.25, width / aspect * 1.05)
     # The colour bar where the tank leaves room: above a long tank, beside a tall one.
     if width / (2 * view.CameraParallelScale * aspect) > 0.75:
-        bar.Orientation, bar.Position, bar.ScalarBarLength = "Horizontal", [0.62, 0.86], 0.33
+        bar.Orientation, bar.Position, bar.ScalarBarLength = "Horizontal", [0.62, 0.8], 0.33
     else:
         bar.Orientation, bar.Position, bar.ScalarBarLength = "Vertical", [0.9, 0.12], 0.75
     view.CenterOfRotation = [cx, 0.0, cz]
