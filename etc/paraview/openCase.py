@@ -10,7 +10,8 @@ Options (after CASE):
     -time T         the time to show [s] (default: the last written time)
     -size W H       picture size in pixels (default 1600 x 600)
     -field NAME     colour by this point array (default velocity, by its magnitude)
-    -range LO HI    the colour range (default 0 to the largest value over the run)
+    -range LO HI    the colour range (default 0 to the largest value at 12 written times
+                    spread over the run)
     -state FILE     also save a ParaView state (.pvsm) whose data path is relative to
                     the state file's folder (see tutorials/*/<name>.pvsm)
 
