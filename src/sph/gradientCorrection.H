@@ -11,8 +11,14 @@
 // (N_i < fullSupportFraction * max_k N_k; 0.65, the free-surface rule, by default),
 // L falls back to the identity:
 //   kernelGradientCorrection { type bonetLok; minDeterminant 0.1; fullSupportFraction 0.65; }
+// blendFraction b > 0 ramps the correction in instead of switching it on: with
+// beta = clamp((N_i - f max N)/(b max N), 0, 1), L_i = I + beta (M^-1 - I), so the rows
+// below the free surface, whose support is truncated, get a partial correction and the
+// still water is not pushed by the correction's loss of antisymmetry there:
+//   kernelGradientCorrection { type bonetLok; fullSupportFraction 0.75; blendFraction 0.2; }
 // none: grad~ = grad, and L is never computed.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -31,7 +37,10 @@ struct BonetLokCorrection
     static constexpr bool enabled = true;
     double minDeterminant = 0.1;
     double fullSupportFraction = 0.65;   // correct only where N_i >= this * max_k N_k
-    double minNeighbours = 0;            // that count, set every evaluation
+    double blendFraction = 0;            // L = I + beta (M^-1 - I), beta from 0 at that count to 1
+                                         // at (fullSupportFraction + blendFraction) max_k N_k
+    double minNeighbours = 0;            // fullSupportFraction * max_k N_k, set every evaluation
+    double blendNeighbours = 0;          // blendFraction * max_k N_k, set every evaluation
 };
 
 // L_i = [[xx, xz], [xz, zz]]; the identity by default.
@@ -99,6 +108,13 @@ struct CorrectionMoments
             L.xx = Mzz / det;
             L.xz = -Mxz / det;
             L.zz = Mxx / det;
+            if (correction.blendNeighbours > 0)
+            {
+                const double beta = std::min(1.0, (double(N[i]) - correction.minNeighbours) / correction.blendNeighbours);
+                L.xx = 1.0 + beta * (L.xx - 1.0);
+                L.xz = beta * L.xz;
+                L.zz = 1.0 + beta * (L.zz - 1.0);
+            }
         }
         return L;
     }

@@ -110,6 +110,21 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) pOverRho2[i] = P.p[i] / (P.rho[i] * P.rho[i]);
     if constexpr (Diffusion::enabled) fluidIndicator(P, f);
+    if constexpr (Diffusion::needsDensityGradient)
+    {
+        // <grad rho>^L of every particle, renormalised wherever M is well conditioned.
+        f.gradRhoX.resize(n);
+        f.gradRhoZ.resize(n);
+        BonetLokCorrection renormalisation;
+        renormalisation.minNeighbours = 0;
+        const CorrectionMoments moments{renormalisation, f.V.data(), f.N.data()};
+        const DensityGradientTerm gradient{P.rho.data(), f.V.data(), f.gradRhoX.data(), f.gradRhoZ.data()};
+        forEachNeighbourhood(nl, n, [&](ParticleNeighbours& nb) {
+            if constexpr (GradientFactors::cached) nb.useCached(f.pairGradFactor.data() + nl.offset(nb.i));
+            else nb.evaluate<KernelValues::gradient>(kernel, x, z);
+            sumPairs<false>(nb, x, z, moments, gradient);
+        });
+    }
 
     constexpr bool corrected = Correction::enabled;
     using Moments = std::conditional_t<corrected, CorrectionMoments, IdentityCorrection>;
@@ -129,8 +144,9 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
                                            f.az.data(),
                                            gx,
                                            gz};
-    const DensityDiffusionTerm<Diffusion> diffusive{diffusion, P.rho.data(), f.V.data(), z, f.isFluid.data(),
-                                                    f.drhodt.data()};
+    const DensityDiffusionTerm<Diffusion> diffusive{diffusion,       P.rho.data(),    f.V.data(),
+                                                    z,               f.isFluid.data(), f.gradRhoX.data(),
+                                                    f.gradRhoZ.data(), f.drhodt.data()};
 
     forEachNeighbourhood(nl, n, [&](ParticleNeighbours& nb) {
         const std::size_t i = nb.i;

@@ -4,8 +4,18 @@
 // applied to fluid particles after the position update (free-surface particles are
 // spared unless shiftFreeSurface); no property is interpolated afterwards.
 // Boundary particles are never shifted but count as neighbours.
+//
+// deltaPlus (Sun, Colagrossi, Marrone & Zhang 2017, the delta+-SPH shifting):
+//   dr_i = - C CFL Ma (2h)^2 sum_j [1 + R (W_ij / W(dx))^n] grad_i W_ij V_j,   Ma = v_max / c0,
+//   R = 0.2, n = 4, C = `coefficient` (1 in the paper), 2h = the kernel support,
+// a Fickian shift with a tensile-instability term. Near the free surface (N_i below
+// surfaceFraction * max N, 0.9 by default: the first three rows or so) only the part
+// tangent to the surface is kept, dr' = (I - n (x) n) dr with n = - grad C / |grad C|,
+// C = sum_j V_j W_ij, so that no particle is pushed out of the water or into it.
+//   shifting { type deltaPlus; coefficient 1; surfaceFraction 0.9; }
 
 #include <cmath>
+#include <vector>
 
 #include "neighbourList.H"
 #include "pairLoop.H"
@@ -68,6 +78,74 @@ inline void shiftParticles(const NeighbourList& nl, ParticleSet& P, SphFields& f
     {
         P.x[i] += f.scratchX[i];
         P.z[i] += f.scratchZ[i];
+    }
+}
+
+// sum_j [1 + R (W/W(dx))^4] F r_ij V_j (the shift direction) and sum_j F r_ij V_j (the
+// colour gradient), vectorised.
+struct DeltaPlusShiftingTerm
+{
+    static constexpr int sums = 4;
+    const double* V = nullptr;
+    double invWdx = 0, R = 0.2;
+    double* out = nullptr;      // 4 per particle
+
+    struct Local
+    {
+        const double* __restrict V;
+        double invWdx, R;
+        void start(double* s) const { s[0] = s[1] = s[2] = s[3] = 0; }
+        void pair(double* s, const Pair& p) const
+        {
+            const double q = p.W * invWdx, q2 = q * q;
+            const double g = p.F * V[p.j];
+            const double a = (1.0 + R * q2 * q2) * g;
+            s[0] += a * p.ex;
+            s[1] += a * p.ez;
+            s[2] += g * p.ex;
+            s[3] += g * p.ez;
+        }
+    };
+    Local at(std::size_t) const { return {V, invWdx, R}; }
+    void finish(std::size_t i, const double* s, const CorrectionMatrix&) const
+    {
+        for (int k = 0; k < sums; ++k) out[4 * i + k] = s[k];
+    }
+};
+
+// scale = C CFL Ma (2h)^2; surfaceNeighbours = surfaceFraction * max N.
+template<class Kernel>
+void shiftParticlesDeltaPlus(const Kernel& kernel, const NeighbourList& nl, ParticleSet& P, SphFields& f, double dx,
+                             double scale, double surfaceNeighbours)
+{
+    const std::size_t n = P.size();
+    thread_local std::vector<double> sums;
+    sums.resize(4 * n);
+    const DeltaPlusShiftingTerm shifting{f.V.data(), 1.0 / kernel.W(dx), 0.2, sums.data()};
+    forEachNeighbourhood(nl, n, [&](ParticleNeighbours& nb) {
+        if (P.type[nb.i] != std::uint8_t(ParticleType::fluid)) return;
+        nb.evaluate<KernelValues::valueAndGradient>(kernel, P.x.data(), P.z.data());
+        sumPairs<true>(nb, P.x.data(), P.z.data(), IdentityCorrection{}, shifting);
+    });
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (P.type[i] != std::uint8_t(ParticleType::fluid)) continue;
+        const double* s = sums.data() + 4 * i;
+        double sx = -scale * s[0], sz = -scale * s[1];
+        if (double(f.N[i]) < surfaceNeighbours)
+        {
+            const double gn = std::hypot(s[2], s[3]);
+            if (gn > 0)
+            {
+                const double nx = -s[2] / gn, nz = -s[3] / gn;
+                const double dn = sx * nx + sz * nz;
+                sx -= dn * nx;
+                sz -= dn * nz;
+            }
+        }
+        P.x[i] += sx;
+        P.z[i] += sz;
     }
 }
 

@@ -76,9 +76,47 @@ const Registry<GradientCorrectionChoice(D)>& gradientCorrections()
             BonetLokCorrection c;
             c.minDeterminant = sd.getOrDefault<double>("minDeterminant", 0.1);
             c.fullSupportFraction = sd.getOrDefault<double>("fullSupportFraction", 0.65);
+            c.blendFraction = sd.getOrDefault<double>("blendFraction", 0.0);
+            if (!(c.fullSupportFraction > 0 && c.fullSupportFraction <= 1))
+                sd.error("fullSupportFraction", "must be in (0, 1] (a fraction of the largest neighbour count)");
+            if (!(c.blendFraction >= 0 && c.fullSupportFraction + c.blendFraction <= 1.5))
+                sd.error("blendFraction", "must be >= 0 and fullSupportFraction + blendFraction <= 1.5");
             return GradientCorrectionChoice{c};
         });
         reg.add("none", [](D) { return GradientCorrectionChoice{NoKernelGradientCorrection{}}; });
+        return reg;
+    }();
+    return r;
+}
+
+const Registry<ShiftingScheme(D)>& shiftings()
+{
+    static const auto r = [] {
+        Registry<ShiftingScheme(D)> reg("shifting type");
+        reg.add("xu", [](D sd) {
+            ShiftingScheme sh;
+            sh.enabled = true;
+            sh.type = "xu";
+            sh.coefficient = sd.getOrDefault<double>("coefficient", 0.04);
+            sh.shiftFreeSurface = sd.getOrDefault<bool>("shiftFreeSurface", false);
+            sh.fullSupportFraction = sd.getOrDefault<double>("fullSupportFraction", 0.65);
+            if (!(sh.coefficient > 0 && sh.coefficient <= 0.5))
+                sd.error("coefficient", "must be between 0 and 0.5 (typical 0.01-0.1)");
+            return sh;
+        }, "Xu et al. 2009 (the paper, eq. 17)");
+        reg.add("deltaPlus", [](D sd) {
+            ShiftingScheme sh;
+            sh.enabled = true;
+            sh.type = "deltaPlus";
+            sh.shiftFreeSurface = true;     // tangentially: see shifting.H
+            sh.coefficient = sd.getOrDefault<double>("coefficient", 1.0);
+            sh.surfaceFraction = sd.getOrDefault<double>("surfaceFraction", 0.9);
+            if (!(sh.coefficient > 0 && sh.coefficient <= 5)) sd.error("coefficient", "must be in (0, 5] (1 in Sun et al. 2017)");
+            if (!(sh.surfaceFraction > 0 && sh.surfaceFraction <= 1))
+                sd.error("surfaceFraction", "must be in (0, 1] (a fraction of the largest neighbour count)");
+            return sh;
+        }, "Sun et al. 2017 (delta+-SPH), tangential at the free surface");
+        reg.add("none", [](D) { return ShiftingScheme{}; });
         return reg;
     }();
     return r;
@@ -105,7 +143,13 @@ const Registry<DensityDiffusionChoice(D)>& densityDiffusions()
             dd.delta = sd.getOrDefault<double>("delta", 0.1);
             if (!(dd.delta > 0 && dd.delta <= 1)) sd.error("delta", "must be in (0, 1]; 0.1 is usual");
             return DensityDiffusionChoice{dd};
-        });
+        }, "Molteni & Colagrossi 2009 with Fourtakas et al. 2019's hydrostatic part");
+        reg.add("antuono", [](D sd) {
+            AntuonoDensityDiffusion dd;
+            dd.delta = sd.getOrDefault<double>("delta", 0.1);
+            if (!(dd.delta > 0 && dd.delta <= 1)) sd.error("delta", "must be in (0, 1]; 0.1 is usual");
+            return DensityDiffusionChoice{dd};
+        }, "delta-SPH, Antuono et al. 2010 (renormalised density gradient)");
         return reg;
     }();
     return r;
@@ -218,20 +262,7 @@ SphSchemes SphSchemes::read(const Dictionary& d)
                 "freeSurface { type neighbourCount; } to " + d.fileName() + ", or set this correction to type none");
 
     // Shifting.
-    s.shifting.enabled = modelType(d, "shifting", {"xu", "none"}, paper ? "xu" : "none") != "none";
-    if (d.found("shifting"))
-    {
-        const Dictionary& sd = d.subDict("shifting");
-        if (s.shifting.enabled)
-        {
-            s.shifting.coefficient = sd.getOrDefault<double>("coefficient", 0.04);
-            s.shifting.shiftFreeSurface = sd.getOrDefault<bool>("shiftFreeSurface", false);
-            s.shifting.fullSupportFraction = sd.getOrDefault<double>("fullSupportFraction", 0.65);
-            if (!(s.shifting.coefficient > 0 && s.shifting.coefficient <= 0.5))
-                sd.error("coefficient", "must be between 0 and 0.5 (typical 0.01-0.1)");
-        }
-        sd.checkNoUnknownKeys();
-    }
+    s.shifting = selectModel(d, "shifting", shiftings(), paper ? "xu" : "none");
     if (s.shifting.enabled && !s.shifting.shiftFreeSurface && !s.freeSurface.detect)
         d.error("shifting", "shifting that spares the free surface needs free-surface detection: add "
                             "freeSurface { type neighbourCount; }, or set shiftFreeSurface yes");
@@ -327,7 +358,8 @@ std::string SphSchemes::summary() const
         os << "none";
     os << "\n    shifting                      ";
     if (shifting.enabled)
-        os << "xu, coefficient " << shifting.coefficient << (shifting.shiftFreeSurface ? ", free surface too" : "");
+        os << shifting.type << ", coefficient " << shifting.coefficient
+           << (shifting.type == "xu" && shifting.shiftFreeSurface ? ", free surface too" : "");
     else
         os << "none";
     os << "\n    wallTreatment                 " << wallTreatment->describe()

@@ -55,7 +55,7 @@ using KernelChoice = std::variant<QuinticKernel, WendlandC2Kernel>;
 using GradientCorrectionChoice = std::variant<NoKernelGradientCorrection, BonetLokCorrection>;
 using ViscosityChoice = std::variant<LaminarViscosity, NoViscosity, ArtificialViscosity, LaminarArtificialViscosity>;
 using DensityFilterChoice = std::variant<ShepardDensityFilter, NoDensityFilter>;
-using DensityDiffusionChoice = std::variant<NoDensityDiffusion, FourtakasDensityDiffusion>;
+using DensityDiffusionChoice = std::variant<NoDensityDiffusion, FourtakasDensityDiffusion, AntuonoDensityDiffusion>;
 
 enum class MassRule { constant, numberDensity };
 enum class EpsilonUnits { dxInMetres, dimensionless };
@@ -78,6 +78,8 @@ struct FreeSurfaceCorrectionScheme
 struct ShiftingScheme
 {
     bool enabled = false;
+    std::string type = "xu";          // xu | deltaPlus (shifting.H)
+    double surfaceFraction = 0.9;     // deltaPlus: tangential only where N_i < this * max_k N_k
     double coefficient = 0.04;        // beta of physics.md eq. 17
     bool shiftFreeSurface = false;
     double fullSupportFraction = 0.65;   // spare particles with N_i < this * max_k N_k

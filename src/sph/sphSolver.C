@@ -50,6 +50,8 @@ SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const Ph
     // The neighbour list holds pairs within support + skin and is kept until some
     // particle has moved skin/2: about 20 steps at Mach 0.01 and CFL 0.4.
     skin_ = 0.15 * h_;
+    if (auto* dd = std::get_if<AntuonoDensityDiffusion>(&schemes_.densityDiffusion))
+        dd->coefficient = dd->delta * h_ * eos_.c0;
     if (auto* dd = std::get_if<FourtakasDensityDiffusion>(&schemes_.densityDiffusion))
     {
         dd->coefficient = 2.0 * dd->delta * h_ * eos_.c0;
@@ -124,6 +126,37 @@ void SphSolver::runHook(StageHook hook, StepContext& step)
         if (s->hook() == hook) s->run(step);
 }
 
+// The shifting models as stages of the step.
+using ShiftingStageRegistry = Registry<std::function<void(StepContext&)>(SphSolver*)>;
+const ShiftingStageRegistry& shiftingStages()
+{
+    static const auto r = [] {
+        ShiftingStageRegistry reg("shifting type");
+        reg.add("xu", [](SphSolver* s) {
+            return std::function<void(StepContext&)>([s](StepContext& c) {
+                const ShiftingScheme& sh = s->schemes().shifting;
+                shiftParticles(s->neighbours(), c.particles, c.fields, s->support(), sh.coefficient, s->maxSpeed(), c.dt,
+                               sh.shiftFreeSurface, sh.fullSupportFraction * double(s->largestNeighbourCount()));
+            });
+        });
+        reg.add("deltaPlus", [](SphSolver* s) {
+            return std::function<void(StepContext&)>([s](StepContext& c) {
+                const ShiftingScheme& sh = s->schemes().shifting;
+                const double support = s->support();
+                // C CFL Ma (2h)^2, with the step's own CFL number c0 dt / h.
+                const double scale = sh.coefficient * (s->c0() * c.dt / s->h()) * (s->maxSpeed() / s->c0()) *
+                                     support * support;
+                std::visit([&](const auto& kernel) {
+                    shiftParticlesDeltaPlus(kernel, s->neighbours(), c.particles, c.fields, s->dx(), scale,
+                                            sh.surfaceFraction * double(s->largestNeighbourCount()));
+                }, s->kernel());
+            });
+        });
+        return reg;
+    }();
+    return r;
+}
+
 // The step of the paper (physics.md sec. 5), stage by stage; the hooks run the stages
 // of constant/sphModels. What a model that is off would do is not in the list.
 void SphSolver::buildStages()
@@ -184,11 +217,7 @@ void SphSolver::buildStages()
         integrator.updatePositions(state, c.dt);
         moveBodies(c.t + c.dt);
     });
-    if (schemes_.shifting.enabled)
-        add("shifting", [this](StepContext& c) {
-            shiftParticles(neighbours_, P_, f_, support(), schemes_.shifting.coefficient, maxSpeed(), c.dt,
-                           schemes_.shifting.shiftFreeSurface, schemes_.shifting.fullSupportFraction * double(nMax_));
-        });
+    if (schemes_.shifting.enabled) add("shifting", shiftingStages().make(schemes_.shifting.type, this));
     if (schemes_.densityReinitialisation.enabled)
         add("densityReinitialisation", [this](StepContext&) {
             if ((steps_ + 1) % schemes_.densityReinitialisation.interval == 0) reinitialiseDensity();
@@ -316,7 +345,10 @@ void SphSolver::evaluateRates(bool filterDensity)
 
     t0 = Clock::now();
     if (auto* c = std::get_if<BonetLokCorrection>(&schemes_.gradientCorrection))
+    {
         c->minNeighbours = c->fullSupportFraction * double(nMax_);
+        c->blendNeighbours = c->blendFraction * double(nMax_);
+    }
     const bool boundaryContinuity = schemes_.wallTreatment->integratesDensity();
     std::visit(
         [&](const auto& kernel, const auto& correction, const auto& viscosity, const auto& diffusion, auto factors) {
