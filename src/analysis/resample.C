@@ -59,4 +59,27 @@ UniformSeries resampleUniform(std::span<const double> t, std::span<const double>
     return out;
 }
 
+UniformSeries resampleUniformCubic(std::span<const double> t, std::span<const double> y, double dt)
+{
+    UniformSeries out = resampleUniform(t, y, dt);   // checks, grid, and the linear values
+    if (t.size() < 4) return out;
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < out.values.size(); ++i) {
+        const double ti = std::min(out.time(i), t.back());
+        while (j + 2 < t.size() && t[j + 1] <= ti) ++j;
+        if (j == 0 || j + 2 >= t.size()) continue;   // first or last interval: keep linear
+        const double* tt = &t[j - 1];
+        const double* yy = &y[j - 1];
+        double v = 0;
+        for (int a = 0; a < 4; ++a) {
+            double l = 1;
+            for (int b = 0; b < 4; ++b)
+                if (b != a) l *= (ti - tt[b]) / (tt[a] - tt[b]);
+            v += l * yy[a];
+        }
+        out.values[i] = v;
+    }
+    return out;
+}
+
 } // namespace swf

@@ -25,6 +25,12 @@ double medianTimeStep(std::span<const double> t);
 // t strictly increasing and t.size() == y.size() >= 2.
 UniformSeries resampleUniform(std::span<const double> t, std::span<const double> y, double dt = 0.0);
 
+// Same grid by the cubic through the four nearest samples (Lagrange, any spacing; linear
+// in the first and last interval): error O(dt^4) instead of linear interpolation's
+// O(dt^2), which lowers a crest between two samples by up to (pi dt / T)^2 / 2 of the
+// amplitude (0.2 % at 50 samples per period).
+UniformSeries resampleUniformCubic(std::span<const double> t, std::span<const double> y, double dt = 0.0);
+
 // True if every step is within relTolerance of the median step (then resampling is unnecessary).
 bool isUniform(std::span<const double> t, double relTolerance = 1e-6);
 

@@ -1,5 +1,7 @@
 #include "zeroCrossing.H"
 
+#include "bandPass.H"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -33,8 +35,10 @@ double sampleStd(const std::vector<double>& v, double mean)
 
 } // namespace
 
-ZeroCrossingStatistics zeroUpCrossing(std::span<const double> t, std::span<const double> eta, bool removeMean)
+ZeroCrossingStatistics zeroUpCrossing(std::span<const double> t, std::span<const double> eta, bool removeMean,
+                                      double hysteresis)
 {
+    if (!(hysteresis >= 0.0)) throw std::invalid_argument("swf analysis: the hysteresis must not be negative");
     if (t.size() != eta.size()) throw std::invalid_argument("swf analysis: time and elevation series differ in length");
     for (std::size_t i = 1; i < t.size(); ++i)
         if (!(t[i] > t[i - 1])) throw std::invalid_argument("swf analysis: times must be strictly increasing");
@@ -49,10 +53,28 @@ ZeroCrossingStatistics zeroUpCrossing(std::span<const double> t, std::span<const
     // is counted once (as the end of the interval that reaches it).
     std::vector<std::size_t> index;    // i of each crossing
     std::vector<double> tCross;
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-        if (y(i) < 0.0 && y(i + 1) >= 0.0) {
-            index.push_back(i);
-            tCross.push_back(t[i] + (t[i + 1] - t[i]) * (-y(i)) / (y(i + 1) - y(i)));
+    auto crossingTime = [&](std::size_t i) { return t[i] + (t[i + 1] - t[i]) * (-y(i)) / (y(i + 1) - y(i)); };
+    if (hysteresis == 0.0) {
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            if (y(i) < 0.0 && y(i + 1) >= 0.0) {
+                index.push_back(i);
+                tCross.push_back(crossingTime(i));
+            }
+        }
+    } else {
+        // Schmitt trigger: a wave starts only when the record, having been below -h,
+        // rises above +h; its start is the last up-crossing of 0 on the way. Noise that
+        // wiggles across 0 by less than h makes no extra waves.
+        bool below = false;
+        std::size_t lastUp = n;
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            if (y(i) < -hysteresis) below = true;
+            if (y(i) < 0.0 && y(i + 1) >= 0.0) lastUp = i;
+            if (below && y(i + 1) > hysteresis && lastUp < n) {
+                index.push_back(lastUp);
+                tCross.push_back(crossingTime(lastUp));
+                below = false;
+            }
         }
     }
 
@@ -94,12 +116,26 @@ ZeroCrossingStatistics zeroUpCrossing(std::span<const double> t, std::span<const
     return st;
 }
 
-ZeroCrossingStatistics zeroUpCrossing(std::span<const double> eta, double dt, bool removeMean, double tStart)
+ZeroCrossingStatistics zeroUpCrossing(std::span<const double> eta, double dt, bool removeMean, double tStart,
+                                      double hysteresis)
 {
     if (!(dt > 0.0)) throw std::invalid_argument("swf analysis: the time step must be positive");
     std::vector<double> t(eta.size());
     for (std::size_t i = 0; i < t.size(); ++i) t[i] = tStart + dt * static_cast<double>(i);
-    return zeroUpCrossing(t, eta, removeMean);
+    return zeroUpCrossing(t, eta, removeMean, hysteresis);
+}
+
+ZeroCrossingStatistics robustZeroUpCrossing(std::span<const double> eta, double dt, const RobustZeroCrossing& o,
+                                            double tStart)
+{
+    if (!(o.hysteresisFraction >= 0.0)) throw std::invalid_argument("swf analysis: the hysteresis must not be negative");
+    std::vector<double> y(eta.begin(), eta.end());
+    if (o.fHigh > o.fLow) y = bandPass(eta, dt, o.fLow, o.fHigh);
+    const double mean = std::accumulate(y.begin(), y.end(), 0.0) / static_cast<double>(std::max<std::size_t>(y.size(), 1));
+    double var = 0;
+    for (double v : y) var += (v - mean) * (v - mean);
+    const double sigma = y.size() > 1 ? std::sqrt(var / static_cast<double>(y.size() - 1)) : 0.0;
+    return zeroUpCrossing(y, dt, true, tStart, o.hysteresisFraction * sigma);
 }
 
 } // namespace swf
