@@ -7,6 +7,10 @@ reads elevation.csv (t, eta of the primary gauge), spectrum.csv (f, amplitude ov
 analysis window), plotInfo.csv (window, wavelength, ...) and, when present, profile.csv
 (fluid particles x/lambda, z/lambda, speed at one time inside the window), and writes
 elevation.png, spectrum.png and profile.png (the paper's fig. 6) next to them.
+
+For an irregular record (plotInfo.csv has mode,irregular) it reads elevation.csv and
+spectrum.dat ('#' comments, columns f [Hz], S [m^2/Hz], S_target [m^2/Hz]) and writes
+elevation.png and spectrum.png: the measured (Welch) and the target variance spectra.
 Needs matplotlib (Debian python3-matplotlib, installed by etc/installDependencies);
 uses the Agg backend, so no display is needed.
 """
@@ -32,11 +36,17 @@ def info(path):
         return {row[0]: row[1] for row in list(csv.reader(f))[1:]}
 
 
-def main(folder):
-    meta = info(os.path.join(folder, "plotInfo.csv"))
-    t0, t1 = float(meta["t0"]), float(meta["t1"])
-    lam = float(meta["wavelength"])
+def dat_columns(path):
+    rows = []
+    with open(path) as f:
+        for line in f:
+            line = line.split("#", 1)[0].split()
+            if line:
+                rows.append([float(v) for v in line])
+    return list(zip(*rows))
 
+
+def plot_elevation(folder, meta, t0, t1):
     e = columns(os.path.join(folder, "elevation.csv"))
     fig, ax = plt.subplots(figsize=(9, 3.5))
     ax.plot(e["t"], e["eta"], lw=0.8, color="tab:blue")
@@ -49,6 +59,39 @@ def main(folder):
     fig.tight_layout()
     fig.savefig(os.path.join(folder, "elevation.png"), dpi=120)
     plt.close(fig)
+
+
+def irregular(folder, meta):
+    plot_elevation(folder, meta, float(meta["t0"]), float(meta["t1"]))
+    f, S, St = dat_columns(os.path.join(folder, "spectrum.dat"))
+    fp = float(meta["fp"])
+    fig, ax = plt.subplots(figsize=(6.5, 3.8))
+    ax.plot(f, S, lw=1.0, label="measured (Welch), Hm0 = %.4g m" % float(meta["Hm0"]))
+    if any(v > 0 for v in St):
+        label = "target"
+        if meta.get("targetHm0", "none") != "none":
+            label += ", Hm0 = %.4g m" % float(meta["targetHm0"])
+        ax.plot(f, St, lw=1.0, ls="--", color="black", label=label)
+    ax.axvline(fp, color="grey", ls=":", lw=0.8)
+    ax.set_xlim(0, min(max(f), 4 * fp))
+    ax.set_xlabel("f [Hz]")
+    ax.set_ylabel("S [m^2/Hz]")
+    ax.set_title("Variance spectrum, gauge %s at x = %s m" % (meta["gauge"], meta["gaugeX"]))
+    ax.legend(loc="upper right", fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "spectrum.png"), dpi=120)
+    plt.close(fig)
+
+
+def main(folder):
+    meta = info(os.path.join(folder, "plotInfo.csv"))
+    if meta.get("mode") == "irregular":
+        irregular(folder, meta)
+        return
+    t0, t1 = float(meta["t0"]), float(meta["t1"])
+    lam = float(meta["wavelength"])
+    plot_elevation(folder, meta, t0, t1)
 
     s = columns(os.path.join(folder, "spectrum.csv"))
     f1 = float(meta["frequency"])

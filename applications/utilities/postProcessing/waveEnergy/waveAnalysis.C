@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bandPass.H"
 #include "dispersion.H"
 #include "error.H"
 #include "resample.H"
@@ -30,6 +31,16 @@ std::string num(double v, int digits = 4)
 double medianStep(const ElevationTable& T) { return T.size() >= 2 ? medianTimeStep(T.t) : 0.0; }
 
 } // namespace
+
+std::filesystem::path defaultTable(const std::filesystem::path& caseDir)
+{
+    const std::filesystem::path dir = caseDir / "postProcessing" / "gauges";
+    const std::vector<TimeFolder> starts = std::filesystem::is_directory(dir) ? listTimes(dir) : std::vector<TimeFolder>{};
+    if (starts.empty())
+        fatal("no elevation table given and none in " + dir.string() +
+              "/<time>/surfaceElevation.dat: give a file, or '-' for stdin (probeWaves -stdout | waveEnergy -)");
+    return dir / starts.back().name / "surfaceElevation.dat";
+}
 
 std::string describeRecord(const ElevationTable& T, double period)
 {
@@ -65,7 +76,15 @@ WindowChoice chooseWindow(const WaveTank& tank, double xGauge, double reflectorD
     return w;
 }
 
-GaugeResult analyseGauge(const ElevationTable& T, std::size_t g, double t0, double t1, double period)
+std::string ZeroCrossingChoice::describe() const
+{
+    if (!filter) return "every up-crossing of the samples as written";
+    return "band-pass " + num(lowFactor, 3) + " .. " + num(highFactor, 3) + " f1, hysteresis " + num(hysteresis, 3) +
+           " sigma";
+}
+
+GaugeResult analyseGauge(const ElevationTable& T, std::size_t g, double t0, double t1, double period,
+                         const ZeroCrossingChoice& crossings)
 {
     if (g >= T.nGauges())
         fatal(T.source + ": no gauge " + std::to_string(g + 1) + ": the table has " + std::to_string(T.nGauges()));
@@ -114,13 +133,40 @@ GaugeResult analyseGauge(const ElevationTable& T, std::size_t g, double t0, doub
     {
         fatal(T.source + ": gauge " + std::to_string(g + 1) + ": spectral analysis failed: " + ex.what());
     }
-    // Zero crossings on the samples as written (no interpolation onto the uniform grid,
+    // Every up-crossing of the samples as written (no interpolation onto the uniform grid,
     // which would clip the crests by up to (pi dt/T)^2/2 of the amplitude).
+    const auto b = std::lower_bound(T.t.begin(), T.t.end(), r.t0 - 1e-12 * period) - T.t.begin();
+    const auto c = std::lower_bound(T.t.begin(), T.t.end(), r.t1 - 1e-12 * period) - T.t.begin();
+    r.rawWaves = zeroUpCrossing(std::span<const double>(T.t.data() + b, std::size_t(c - b)),
+                                std::span<const double>(e.data() + b, std::size_t(c - b)), true);
+    r.waves = r.rawWaves;
+    if (crossings.filter)
     {
-        const auto b = std::lower_bound(T.t.begin(), T.t.end(), r.t0 - 1e-12 * period) - T.t.begin();
-        const auto c = std::lower_bound(T.t.begin(), T.t.end(), r.t1 - 1e-12 * period) - T.t.begin();
-        r.waves = zeroUpCrossing(std::span<const double>(T.t.data() + b, std::size_t(c - b)),
-                                 std::span<const double>(e.data() + b, std::size_t(c - b)), true);
+        // Two periods on each side (finite samples only) keep the band-pass's end effects
+        // out of the window; cubic resampling keeps the crests (O(dt^4)).
+        auto lo2 = std::lower_bound(T.t.begin(), T.t.end(), r.t0 - 2 * period) - T.t.begin();
+        auto hi2 = std::upper_bound(T.t.begin(), T.t.end(), r.t1 + 2 * period) - T.t.begin();
+        for (auto i = b; i-- > lo2;)
+            if (!std::isfinite(e[std::size_t(i)])) { lo2 = i + 1; break; }
+        for (auto i = c; i < hi2; ++i)
+            if (!std::isfinite(e[std::size_t(i)])) { hi2 = i; break; }
+        const UniformSeries wide = resampleUniformCubic(std::span<const double>(T.t.data() + lo2, std::size_t(hi2 - lo2)),
+                                                        std::span<const double>(e.data() + lo2, std::size_t(hi2 - lo2)), dt);
+        const double f1 = r.harmonics.fundamental;
+        const std::vector<double> y = bandPass(wide.values, wide.dt, crossings.lowFactor * f1, crossings.highFactor * f1);
+        std::size_t i0 = 0, i1 = 0;
+        for (std::size_t i = 0; i < y.size(); ++i)
+        {
+            if (wide.time(i) < r.t0 - 1e-9 * period) i0 = i + 1;
+            if (wide.time(i) < r.t1 - 1e-9 * period) i1 = i + 1;
+        }
+        const std::span<const double> inside(y.data() + i0, i1 - i0);
+        double mean = 0, var = 0;
+        for (double v : inside) mean += v;
+        mean /= double(std::max<std::size_t>(inside.size(), 1));
+        for (double v : inside) var += (v - mean) * (v - mean);
+        const double sigma = inside.size() > 1 ? std::sqrt(var / double(inside.size() - 1)) : 0.0;
+        r.waves = zeroUpCrossing(inside, wide.dt, true, wide.time(i0), crossings.hysteresis * sigma);
     }
     if (r.waves.count == 0)
         fatal(T.source + ": gauge " + std::to_string(g + 1) + " (x = " + num(r.x) + " m): no complete wave (two zero " +
@@ -128,8 +174,20 @@ GaugeResult analyseGauge(const ElevationTable& T, std::size_t g, double t0, doub
     return r;
 }
 
+const char* toString(GaugeWindow w)
+{
+    switch (w)
+    {
+        case GaugeWindow::own: return "own";
+        case GaugeWindow::given: return "given";
+        case GaugeWindow::primary: return "primary";
+    }
+    return "?";
+}
+
 std::vector<DecayRow> decayAlongTank(const ElevationTable& T, const WaveTank& tank, double reflectorDistance,
-                                     double marginPeriods, const WindowChoice& fallback)
+                                     double marginPeriods, const WindowChoice& fallback,
+                                     const ZeroCrossingChoice& crossings)
 {
     std::vector<DecayRow> rows;
     for (std::size_t g = 0; g < T.nGauges(); ++g)
@@ -142,15 +200,23 @@ std::vector<DecayRow> decayAlongTank(const ElevationTable& T, const WaveTank& ta
         {
             const WindowChoice own = chooseWindow(tank, row.x, reflectorDistance, marginPeriods, T.t.back(), std::nullopt);
             if (own.valid) { t0 = own.t0; t1 = own.t1; row.note = "own window"; }
-            else row.note = "primary gauge's window (own window too short)";
+            else { row.note = "primary gauge's window (own window too short)"; row.window = GaugeWindow::primary; }
         }
-        else row.note = fallback.automatic ? "primary gauge's window" : "-window";
+        else
+        {
+            row.note = fallback.automatic ? "primary gauge's window" : "-window";
+            row.window = fallback.automatic ? GaugeWindow::primary : GaugeWindow::given;
+        }
         try
         {
-            const GaugeResult r = analyseGauge(T, g, t0, t1, tank.period);
+            const GaugeResult r = analyseGauge(T, g, t0, t1, tank.period, crossings);
             row.height = r.measuredHeight();
+            row.firstHarmonic = r.harmonics.amplitude.at(0);
+            row.significantHeight = r.waves.significantHeight;
+            row.maxHeight = r.waves.maxHeight;
             row.t0 = r.t0;
             row.t1 = r.t1;
+            row.periods = r.periods;
             row.waves = r.waves.count;
         }
         catch (const FatalError& e)
@@ -174,6 +240,85 @@ std::vector<DecayRow> decayAlongTank(const ElevationTable& T, const WaveTank& ta
             if (r.height) r.ratio = *r.height / h0;
     }
     return rows;
+}
+
+DecayFit fitDecay(const std::vector<DecayRow>& rows, double wavelength)
+{
+    DecayFit fit;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (const DecayRow& r : rows)
+    {
+        if (!r.height || !(*r.height > 0) || r.window == GaugeWindow::primary) continue;
+        fit.gauges.push_back(r.gauge);
+        const double y = std::log(*r.height);
+        sx += r.x;
+        sy += y;
+        sxx += r.x * r.x;
+        sxy += r.x * y;
+    }
+    const double n = double(fit.gauges.size());
+    const double det = n * sxx - sx * sx;
+    if (fit.gauges.size() < 2 || !(det > 1e-12 * std::max(1.0, sxx * n)))
+    {
+        fit.note = "needs H at two gauges at different x on windows of the same rule (own automatic, or -window)";
+        return fit;
+    }
+    fit.alpha = -(n * sxy - sx * sy) / det;
+    fit.perWavelength = 1 - std::exp(-fit.alpha * wavelength);
+    fit.ok = true;
+    return fit;
+}
+
+void writeGaugesDat(std::ostream& os, const std::vector<DecayRow>& rows, const DecayFit& fit, const WaveTank& tank)
+{
+    auto field = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? formatValue(v, 8) : std::string("-"); };
+    os << "# waveEnergy: wave height at every gauge (zero up-crossing, " << "target H = " << formatValue(tank.waveHeight, 8)
+       << " m, lambda = " << formatValue(tank.wavelength, 8) << " m)\n"
+       << "# window: own = the gauge's automatic window, given = -window, primary = the primary gauge's "
+       << "(its own too short; not in the decay fit); '-' = no value (see decay.csv's note)\n"
+       << "# gauge x xOverLambda t0 t1 periods waves H HoverTarget HoverFirst H13 Hmax a1 window\n";
+    for (const DecayRow& r : rows)
+    {
+        std::optional<double> overTarget;
+        if (r.height) overTarget = *r.height / tank.waveHeight;
+        os << r.gauge + 1 << ' ' << formatValue(r.x, 8) << ' ' << formatValue(r.x / tank.wavelength, 6) << ' '
+           << formatValue(r.t0, 8) << ' ' << formatValue(r.t1, 8) << ' ' << r.periods << ' ' << r.waves << ' '
+           << field(r.height) << ' ' << field(overTarget) << ' ' << field(r.ratio) << ' ' << field(r.significantHeight)
+           << ' ' << field(r.maxHeight) << ' ' << field(r.firstHarmonic) << ' ' << toString(r.window) << '\n';
+    }
+    if (fit.ok)
+    {
+        os << "# decayPerWavelength " << formatValue(fit.perWavelength, 6) << " alpha " << formatValue(fit.alpha, 6)
+           << " 1/m (fit of ln H over gauges";
+        for (std::size_t g : fit.gauges) os << ' ' << g + 1;
+        os << ")\n";
+    }
+    else
+        os << "# decayPerWavelength - (" << fit.note << ")\n";
+}
+
+WindowEnergy windowEnergy(const std::vector<ParticleEnergy>& frames, std::span<const double> eta, double rho, double g)
+{
+    WindowEnergy e;
+    e.frames = frames.size();
+    for (const ParticleEnergy& f : frames)
+    {
+        e.kinetic += f.kinetic;
+        e.potentialInitialHeight += f.potential;
+    }
+    if (!frames.empty())
+    {
+        e.kinetic /= double(frames.size());
+        e.potentialInitialHeight /= double(frames.size());
+    }
+    if (!eta.empty())
+    {
+        const double mean = std::accumulate(eta.begin(), eta.end(), 0.0) / double(eta.size());
+        double var = 0;
+        for (double v : eta) var += (v - mean) * (v - mean);
+        e.potentialGauge = 0.5 * rho * g * var / double(eta.size());
+    }
+    return e;
 }
 
 std::optional<std::pair<std::size_t, std::size_t>> reflectionGauges(const std::vector<double>& x, double wavelength)
@@ -244,8 +389,12 @@ std::vector<TableRow> makeTable1(const Table1Input& in)
     rows.push_back({"frequency_Hz", "frequency f [Hz]", w.frequency, in.measuredFrequency});
     rows.push_back({"amplitude_m", "amplitude xi_a = H/2 [m]", 0.5 * w.waveHeight, 0.5 * Hm});
     rows.push_back({"waveHeight_m", "wave height H [m]", w.waveHeight, Hm});
-    rows.push_back({"energy_J_m2", "energy E [J/m^2]: rho g H^2/8 (target H) vs particles (eq. 22)", Et, in.particleEnergy});
-    rows.push_back({"energyMeasuredH_J_m2", "energy E [J/m^2]: rho g H^2/8 (measured H) vs particles (eq. 22)", Em,
+    // Eq. 22's kinetic part from the particles and its potential part from the gauge
+    // (windowEnergy: the settled column's offset cancels).
+    rows.push_back({"energy_J_m2", "energy E [J/m^2]: rho g H^2/8 (target H) vs particles (eq. 22, potential from the gauge)",
+                    Et, in.particleEnergy});
+    rows.push_back({"energyMeasuredH_J_m2",
+                    "energy E [J/m^2]: rho g H^2/8 (measured H) vs particles (eq. 22, potential from the gauge)", Em,
                     in.particleEnergy});
     // Equipartition: a progressive linear wave has as much kinetic energy as potential, so
     // 2 x kinetic measures E without the potential part's reference heights, which the

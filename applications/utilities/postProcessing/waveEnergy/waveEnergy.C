@@ -2,7 +2,13 @@
 // written time folders.
 //
 //   waveEnergy [-case DIR] [<table> | -] [-gauge N] [-window "t0 t1"] [-reflectorDistance L]
-//              [-margin P] [-noPlots]
+//              [-margin P] [-zeroCrossingBand "lo hi" | none] [-hysteresis h] [-noPlots]
+//              [-irregular] [-targetSpectrum FILE] [-segments N] [-overlap r] [-band "lo hi"]
+//              [-reflectionGauges "i j k"]
+//
+// Regular waves (the default) as below; irregular records (-irregular, or a target
+// spectrum given or found) as irregularAnalysis.H describes. Every option is checked
+// against its range before anything is read (optionChecks.H).
 //
 //   <table>   surface-elevation table (waveGauges/probeWaves format); '-' reads stdin
 //             (probeWaves -stdout | waveEnergy -); default postProcessing/gauges/<latest>/
@@ -17,17 +23,23 @@
 //   3. dominant frequency, 3 harmonic amplitudes and zero-up-crossing waves there;
 //   4. theory: f, target H, rho g H^2/8 (target and measured H), Stokes a2, regime warnings;
 //   5. E_SPH of physics.md eq. 22 from the time folders inside the window (averaged);
-//   6. H along the tank (decay.csv) and the two-gauge reflection coefficient;
+//   6. H along the tank at every gauge (decay.csv, gauges.dat with the decay per
+//      wavelength) and the two-gauge reflection coefficient;
 //   7. Table 1 to stdout and postProcessing/waveEnergy/<time>/table1.{md,csv}; plots.
+//
+// Zero-crossing waves are counted on the record band-passed around the fundamental with a
+// hysteresis (-zeroCrossingBand, -hysteresis; waveAnalysis.H ZeroCrossingChoice), so that
+// gauge noise neither splits waves nor lifts crests.
 //
 // Energy from written time folders rather than a solver function object: it needs no
 // change to the solver, works on any finished (or running) case with any window or gauge
 // chosen afterwards, and reads only m, v, z and z0 that every particles.vtp holds. The
 // tutorial writes 4 time folders per period; over a window of whole wavelengths the
 // energy of a progressive wave does not depend on the phase, so 4 samples per period
-// are enough, and averaging them reduces the particle noise. The potential energy is
-// taken against each particle's initial height z0 (the settled tank at the start), as
-// eq. 22 has it.
+// are enough, and averaging them reduces the particle noise. The potential part is taken
+// from the gauge, rho g <eta^2>/2, not from each particle's initial height z0 as eq. 22
+// writes it: the column's settling shifts the latter by more than the wave's own energy
+// (waveAnalysis.H, WindowEnergy); the z0 version is printed in the log for comparison.
 
 #include <cmath>
 #include <cstdlib>
@@ -42,6 +54,8 @@
 #include "elevationTable.H"
 #include "error.H"
 #include "particleEnergy.H"
+#include "irregularAnalysis.H"
+#include "optionChecks.H"
 #include "particleIO.H"
 #include "spectrum.H"
 #include "stokes.H"
@@ -49,37 +63,10 @@
 #include "waveAnalysis.H"
 #include "waveLimits.H"
 
-#ifndef SWF_PLOT_SCRIPT
-#define SWF_PLOT_SCRIPT ""
-#endif
-
 using namespace swf;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::pair<double, double> parseWindow(const std::string& text)
-{
-    std::string s = text;
-    for (char& c : s)
-        if (c == ',' || c == ':') c = ' ';
-    std::istringstream is(s);
-    double a = 0, b = 0;
-    std::string rest;
-    if (!(is >> a >> b) || (is >> rest) || !std::isfinite(a) || !std::isfinite(b) || !(b > a))
-        fatal("-window: expected two times t0 < t1 in seconds, e.g. -window \"3.2 6.4\"; got '" + text + "'");
-    return {a, b};
-}
-
-fs::path defaultTable(const fs::path& caseDir)
-{
-    const fs::path dir = caseDir / "postProcessing" / "gauges";
-    const std::vector<TimeFolder> starts = fs::is_directory(dir) ? listTimes(dir) : std::vector<TimeFolder>{};
-    if (starts.empty())
-        fatal("no elevation table given and none in " + dir.string() +
-              "/<time>/surfaceElevation.dat: give a file, or '-' for stdin (probeWaves -stdout | waveEnergy -)");
-    return dir / starts.back().name / "surfaceElevation.dat";
-}
 
 std::string percent(double v) { std::ostringstream os; os << std::setprecision(3) << 100 * v << " %"; return os.str(); }
 
@@ -102,6 +89,23 @@ int main(int argc, char** argv)
          "tank's beach toe)")
         ("margin", boost::program_options::value<double>()->value_name("periods")->default_value(2.0),
          "Periods added to ramp + travel time before the automatic window starts")
+        ("zeroCrossingBand", boost::program_options::value<std::string>()->value_name("\"lo hi\"|none"),
+         "Band-pass for the zero-crossing waves, in multiples of the fundamental (of the spectral peak for "
+         "irregular records); 'none' counts every up-crossing of the samples as written (default \"0.5 4.5\")")
+        ("hysteresis", boost::program_options::value<double>()->value_name("h"),
+         "Zero-crossing hysteresis as a fraction of the band-passed record's standard deviation (default 0.1)")
+        ("irregular", "Analyse an irregular record: spectrum, Hm0, Tp, Tm01, Tm02, H1/3, Hmax, three-gauge reflection")
+        ("targetSpectrum", boost::program_options::value<std::string>()->value_name("FILE"),
+         "Target spectrum (two columns f [Hz], S [m^2/Hz], '#' comments); implies -irregular (default: "
+         "postProcessing/*/targetSpectrum.dat when there is one)")
+        ("segments", boost::program_options::value<int>()->value_name("N"),
+         "Irregular: Welch segments (default 8)")
+        ("overlap", boost::program_options::value<double>()->value_name("r"),
+         "Irregular: overlap of the Welch segments (default 0.5)")
+        ("band", boost::program_options::value<std::string>()->value_name("\"lo hi\""),
+         "Irregular: band of the spectral moments in multiples of the peak frequency (default \"0.5 4.5\")")
+        ("reflectionGauges", boost::program_options::value<std::string>()->value_name("\"i j k\""),
+         "Irregular: the three gauges of the Mansard-Funke reflection (default: the best-conditioned three)")
         ("noPlots", "Do not make the PNG plots");
     args.parse(argc, argv);
 
@@ -109,6 +113,9 @@ int main(int argc, char** argv)
     {
         args.printBanner(std::cout);
         const fs::path caseDir = args.caseDir();
+        const CheckedOptions opt = checkOptions(args);
+        if (opt.irregular(caseDir))
+            return runIrregular(args, opt, caseDir);
         const WaveTank tank = readWaveTank(caseDir);
 
         // -- The table ------------------------------------------------------------------
@@ -118,10 +125,7 @@ int main(int argc, char** argv)
         std::cout << "Table " << table.source << ": " << table.nGauges() << " gauges, " << describeRecord(table, tank.period)
                   << "\n";
 
-        const int gaugeOption = args.get<int>("gauge");
-        if (gaugeOption < 1 || std::size_t(gaugeOption) > table.nGauges())
-            fatal("-gauge " + std::to_string(gaugeOption) + ": the table has gauges 1 .. " + std::to_string(table.nGauges()));
-        const std::size_t primary = std::size_t(gaugeOption - 1);
+        const std::size_t primary = checkGauge(opt, table);
         const double xg = table.x[primary];
 
         std::cout << std::setprecision(6) << "\nWave maker (constant/waveProperties): d = " << tank.depth
@@ -134,12 +138,12 @@ int main(int argc, char** argv)
                   << "    rho = " << tank.rho << " kg/m^3, g = " << tank.g << " m/s^2\n";
 
         // -- Window ----------------------------------------------------------------------
-        const double reflector = args.found("reflectorDistance") ? args.get<double>("reflectorDistance") : 5 * tank.wavelength;
-        const std::string reflectorWhy = args.found("reflectorDistance") ? "-reflectorDistance"
-                                                                         : "default 5 lambda, the flap tank's beach toe";
-        const double margin = args.get<double>("margin");
-        std::optional<std::pair<double, double>> given;
-        if (args.found("window")) given = parseWindow(args.get<std::string>("window"));
+        const double reflector = opt.reflectorDistance ? *opt.reflectorDistance : 5 * tank.wavelength;
+        const std::string reflectorWhy = opt.reflectorDistance ? "-reflectorDistance"
+                                                               : "default 5 lambda, the flap tank's beach toe";
+        checkRegularOptions(opt, table, tank);
+        const double margin = opt.margin;
+        const std::optional<std::pair<double, double>>& given = opt.window;
         const WindowChoice window = chooseWindow(tank, xg, reflector, margin, table.t.back(), given);
         std::cout << "\nPrimary gauge " << primary + 1 << " at x = " << xg << " m (" << xg / tank.wavelength
                   << " lambda); reflector at " << reflector << " m (" << reflectorWhy << ")\n"
@@ -155,16 +159,18 @@ int main(int argc, char** argv)
         }
 
         // -- Primary gauge -----------------------------------------------------------------
-        const GaugeResult r = analyseGauge(table, primary, window.t0, window.t1, tank.period);
+        const GaugeResult r = analyseGauge(table, primary, window.t0, window.t1, tank.period, opt.crossings);
         const double a1 = r.harmonics.amplitude.at(0), a2 = r.harmonics.amplitude.at(1), a3 = r.harmonics.amplitude.at(2);
         std::cout << "Analysed " << r.t0 << " .. " << r.t1 << " s: " << r.periods << " whole periods, " << r.eta.size()
                   << " samples of dt = " << r.dt << " s\n"
                   << "    dominant frequency " << r.dominant.frequency << " Hz (amplitude " << r.dominant.amplitude
                   << " m); harmonic fit f1 = " << r.harmonics.fundamental << " Hz\n"
                   << "    harmonic amplitudes a1 = " << a1 << " m, a2 = " << a2 << " m, a3 = " << a3 << " m\n"
-                  << "    zero up-crossing: " << r.waves.count << " waves, H = " << r.waves.meanHeight << " m (std "
-                  << r.waves.stdHeight << "), T = " << r.waves.meanPeriod << " s (std " << r.waves.stdPeriod
-                  << "); amplitude H/2 = " << r.measuredAmplitude() << " m\n";
+                  << "    zero up-crossing (" << opt.crossings.describe() << "): " << r.waves.count << " waves, H = "
+                  << r.waves.meanHeight << " m (std " << r.waves.stdHeight << "), T = " << r.waves.meanPeriod
+                  << " s (std " << r.waves.stdPeriod << "); amplitude H/2 = " << r.measuredAmplitude() << " m\n"
+                  << "    every up-crossing of the samples as written: " << r.rawWaves.count << " waves, H = "
+                  << r.rawWaves.meanHeight << " m\n";
 
         // -- Theory --------------------------------------------------------------------------
         const double Et = linearEnergyDensity(tank.waveHeight, tank.rho, tank.g);
@@ -183,6 +189,7 @@ int main(int argc, char** argv)
 
         // -- Energy from the particles (eq. 22) ------------------------------------------------
         std::optional<double> particleE, particleKinetic;
+        std::optional<WindowEnergy> energy;
         std::optional<TimeFolder> profileTime;
         {
             std::vector<TimeFolder> inside;
@@ -196,31 +203,49 @@ int main(int argc, char** argv)
                 std::cout << "    fewer than 2 time folders in the window: energy skipped\n";
             else
             {
-                double sum = 0, sumKinetic = 0;
+                std::vector<ParticleEnergy> frames;
                 for (const TimeFolder& t : inside)
                 {
                     const ParticleSet P = readParticleTime(caseDir, t.name);
-                    const ParticleEnergy e = particleEnergy(P, xg, tank.wavelength, tank.g);
-                    std::cout << "    t = " << t.name << ": E = " << e.total() << " J/m^2 (kinetic " << e.kinetic
-                              << ", potential " << e.potential << ", " << e.count << " particles)\n";
-                    sum += e.total();
-                    sumKinetic += e.kinetic;
+                    frames.push_back(particleEnergy(P, xg, tank.wavelength, tank.g));
+                    const ParticleEnergy& e = frames.back();
+                    std::cout << "    t = " << t.name << ": kinetic " << e.kinetic << " J/m^2, potential from the initial "
+                              << "heights z0 " << e.potential << " J/m^2 (" << e.count << " particles)\n";
                 }
-                particleE = sum / double(inside.size());
-                particleKinetic = sumKinetic / double(inside.size());
-                std::cout << "    mean E_SPH = " << *particleE << " J/m^2, 2 x mean kinetic = " << 2 * *particleKinetic
-                          << " J/m^2 (equipartition; no reference heights)\n";
+                energy = windowEnergy(frames, r.eta, tank.rho, tank.g);
+                particleE = energy->total();
+                particleKinetic = energy->kinetic;
+                std::cout << "    mean kinetic " << energy->kinetic << " J/m^2 + potential rho g <eta^2>/2 at the gauge "
+                          << energy->potentialGauge << " J/m^2 = E_SPH " << *particleE << " J/m^2\n"
+                          << "    (eq. 22 with z0 as the reference gives " << energy->totalInitialHeight()
+                          << " J/m^2: the settling of the column since t = 0 is in it)\n"
+                          << "    2 x mean kinetic = " << 2 * *particleKinetic << " J/m^2 (equipartition)\n";
             }
         }
 
         // -- Along the tank and reflection ---------------------------------------------------------
-        const std::vector<DecayRow> decay = decayAlongTank(table, tank, reflector, margin, window);
+        const std::vector<DecayRow> decay = decayAlongTank(table, tank, reflector, margin, window, opt.crossings);
+        const DecayFit decayFit = fitDecay(decay, tank.wavelength);
         std::cout << "\nWave height along the tank (zero-crossing mean H):\n"
-                  << "| gauge | x [m] | x/lambda | H [m] | H/H(first) | window [s] |\n|---|---|---|---|---|---|\n";
+                  << "| gauge | x [m] | x/lambda | H [m] | H/H(target) | H/H(first) | window [s] |\n"
+                  << "|---|---|---|---|---|---|---|\n";
         for (const DecayRow& d : decay)
+        {
+            std::optional<double> overTarget;
+            if (d.height) overTarget = *d.height / tank.waveHeight;
             std::cout << "| " << d.gauge + 1 << " | " << d.x << " | " << d.x / tank.wavelength << " | " << formatValue(d.height)
-                      << " | " << formatValue(d.ratio, 4) << " | " << formatValue(d.t0, 4) << " .. " << formatValue(d.t1, 4)
+                      << " | " << formatValue(overTarget, 4) << " | " << formatValue(d.ratio, 4) << " | "
+                      << formatValue(d.t0, 4) << " .. " << formatValue(d.t1, 4) << " " << toString(d.window)
                       << (d.height ? "" : " (" + d.note + ")") << " |\n";
+        }
+        if (decayFit.ok)
+        {
+            std::cout << "Decay per wavelength: " << percent(decayFit.perWavelength) << " of H (fit of ln H over gauges";
+            for (std::size_t g : decayFit.gauges) std::cout << ' ' << g + 1;
+            std::cout << ")\n";
+        }
+        else
+            std::cout << "Decay per wavelength: - (" << decayFit.note << ")\n";
 
         std::optional<ReflectionResult> reflection;
         if (const auto pair = reflectionGauges(table.x, tank.wavelength))
@@ -276,6 +301,7 @@ int main(int argc, char** argv)
         });
         writeAtomically(outDir / "table1.csv", [&](std::ostream& os) { writeTable1Csv(os, rows); });
         writeAtomically(outDir / "decay.csv", [&](std::ostream& os) { writeDecayCsv(os, decay); });
+        writeAtomically(outDir / "gauges.dat", [&](std::ostream& os) { writeGaugesDat(os, decay, decayFit, tank); });
         if (reflection && reflection->ok)
             writeAtomically(outDir / "reflection.csv", [&](std::ostream& os) {
                 os << std::setprecision(10) << "gauge1,gauge2,x1,x2,frequency,k,incidentAmplitude,reflectedAmplitude,"
@@ -320,33 +346,13 @@ int main(int argc, char** argv)
                    << "\nprofileTime," << (profileTime ? profileTime->name : std::string("none")) << "\n";
             });
 
-            // The script next to the executable (installed copy), else in the source tree.
-            fs::path script;
-            std::error_code ec;
-            const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-            if (!ec && fs::exists(self.parent_path() / "plotWaves.py")) script = self.parent_path() / "plotWaves.py";
-            else script = SWF_PLOT_SCRIPT;
-            const char* python = "/usr/bin/python3";
-            if (!fs::exists(python))
-                std::cout << "\nwarning: " << python << " not found: no plots (the CSV files are in " << outDir.string() << ")\n";
-            else if (script.empty() || !fs::exists(script))
-                std::cout << "\nwarning: plotWaves.py not found: no plots\n";
-            else if (std::system((std::string(python) + " -c 'import matplotlib' >/dev/null 2>&1").c_str()) != 0)
-                std::cout << "\nwarning: matplotlib is missing for " << python
-                          << " (etc/installDependencies installs python3-matplotlib): no plots\n";
-            else
-            {
-                std::cout.flush();
-                const std::string cmd = std::string(python) + " '" + script.string() + "' '" + outDir.string() + "' 1>&2";
-                if (std::system(cmd.c_str()) != 0)
-                    std::cout << "\nwarning: " << script.string() << " failed: plots may be missing\n";
-                for (const char* name : {"elevation.png", "spectrum.png", "profile.png"})
-                    if (fs::exists(outDir / name)) plots.push_back(outDir / name);
-            }
+            for (const fs::path& p : runPlotScript(outDir, {"elevation.png", "spectrum.png", "profile.png"}))
+                plots.push_back(p);
         }
 
         std::cout << "\nTable  " << (outDir / "table1.md").string() << "\n       " << (outDir / "table1.csv").string()
-                  << "\nDecay  " << (outDir / "decay.csv").string() << "\n";
+                  << "\nDecay  " << (outDir / "decay.csv").string() << "\n       " << (outDir / "gauges.dat").string()
+                  << "\n";
         for (const fs::path& p : plots) std::cout << "Plot   " << p.string() << "\n";
         std::cout << "End\n";
         return 0;
