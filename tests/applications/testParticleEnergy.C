@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "applicationTestTools.H"
 #include "particleEnergy.H"
+#include "waveAnalysis.H"
 #include "stokes.H"
 
 using namespace swf;
@@ -75,4 +77,39 @@ TEST(ParticleEnergy, onlyFluidInsideTheWindowCounts)
     EXPECT_EQ(e.count, 2u);
     EXPECT_NEAR(e.kinetic, 2.0, 1e-12);
     EXPECT_NEAR(e.potential, 2 * 2.0 * g * 0.1, 1e-12);
+}
+
+// Issue target (no row like -366 %): a column that has settled by 1.5 mm (uniform
+// compression, z -> z (1 - 1.5 mm / d)) carries the Airy wave; the gauge over the window
+// sees the wave about the settled level, d - 1.5 mm. Eq. 22 with the initial heights z0
+// is off by rho g d 0.75 mm = 1.8 J/m^2 (more than twice the wave's 0.77 J/m^2);
+// windowEnergy (kinetic from the particles, potential rho g <eta^2>/2 from the gauge)
+// gives rho g H^2/8 within the lattice error (the midpoint rule's -0.41 % at lambda/40 on
+// the kinetic half, see above), whatever the settling.
+TEST(ParticleEnergy, settledColumnWithAWaveGivesTheWaveEnergy)
+{
+    const double dx = lambda / 40, E = linearEnergyDensity(H, rho, g), T = 2 * M_PI / std::sqrt(g * k * std::tanh(k * depth));
+    for (const double settle : {0.0, 0.0015, 0.004})
+    {
+        std::vector<ParticleEnergy> frames;
+        for (int n = 0; n < 8; ++n)   // 4 time folders per period over 2 periods, as the tutorial writes
+        {
+            ParticleSet P = airyParticles(0.5 * H, k, depth, n * T / 4, dx, 4 * lambda);
+            for (std::size_t i = 0; i < P.size(); ++i) P.z[i] -= settle * P.z0[i] / depth;
+            frames.push_back(particleEnergy(P, 2 * lambda, lambda, g));
+        }
+        // The gauge at x = 2 lambda, 50 samples per period over the same 2 periods.
+        std::vector<double> eta;
+        for (int i = 0; i < 100; ++i)
+            eta.push_back(-settle + 0.5 * H * std::cos(k * 2 * lambda - 2 * M_PI * i / 50.0));
+        const WindowEnergy w = windowEnergy(frames, eta, rho, g);
+        EXPECT_EQ(w.frames, 8u);
+        EXPECT_NEAR(w.potentialGauge / (0.5 * E), 1, 1e-9) << settle;
+        EXPECT_NEAR(w.total() / E, 1, 0.005) << settle;
+        EXPECT_LT(w.total() / E - 1, 0) << settle;   // the lattice's midpoint error, on the kinetic half
+        // Eq. 22 as written: right only for the unsettled column.
+        const double asWritten = w.totalInitialHeight() / E - 1;
+        if (settle == 0) { EXPECT_NEAR(asWritten, -0.0041, 0.002); }
+        else { EXPECT_LT(asWritten, -1.0) << settle; }
+    }
 }

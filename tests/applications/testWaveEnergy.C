@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
+#include <map>
 #include <random>
 #include <sstream>
 
 #include "applicationTestTools.H"
 #include "dispersion.H"
 #include "elevationTable.H"
+#include "irregularAnalysis.H"
 #include "error.H"
 #include "stokes.H"
 #include "waveAnalysis.H"
@@ -425,4 +428,238 @@ TEST(WaveEnergyApp, badInputExitsWithAMessage)
     expectFails(runApp("waveEnergy", caseArg(shortCase) + " nothere.dat", shortCase), "cannot open the elevation table nothere.dat");
     expectFails(runApp("waveEnergy", caseArg(shortCase) + " -gauge 3", shortCase), "-gauge 3: the table has gauges 1 .. 1");
     expectFails(runApp("waveEnergy", caseArg(shortCase) + " -window '2'", shortCase), "-window: expected two times");
+}
+
+// -- Every gauge, noise, option ranges ------------------------------------------------------
+
+namespace {
+
+// Rows of gauges.dat (comment lines skipped): gauge number -> the whitespace fields.
+std::map<int, std::vector<std::string>> readGaugesDat(const fs::path& file)
+{
+    std::map<int, std::vector<std::string>> rows;
+    std::istringstream is(readText(file));
+    for (std::string line; std::getline(is, line);)
+    {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream ls(line);
+        std::vector<std::string> f;
+        for (std::string w; ls >> w;) f.push_back(w);
+        rows[std::stoi(f.at(0))] = f;
+    }
+    return rows;
+}
+
+std::string lastLineStartingWith(const std::string& text, const std::string& start)
+{
+    std::istringstream is(text);
+    std::string found;
+    for (std::string line; std::getline(is, line);)
+        if (line.rfind(start, 0) == 0) found = line;
+    return found;
+}
+
+} // namespace
+
+// Four gauges, lambda .. 4 lambda, a wave whose height decays by 3 % per wavelength, one
+// -window for all: gauges.dat has H at every gauge (within 0.5 %) and the decay per
+// wavelength of the fit (0.03 within 0.002).
+TEST(WaveEnergyApp, everyGaugeAndTheDecayPerWavelength)
+{
+    const WaveTank& w = tank();
+    const double k = 2 * M_PI / lambda, a0 = 0.011, alpha = -std::log(0.97) / lambda;
+    const std::vector<double> x = {2 * lambda, 1 * lambda, 3 * lambda, 4 * lambda};
+    const fs::path dir = tableCase("gaugesCase", x, 16, [&](std::size_t g, double t) {
+        return a0 * std::exp(-alpha * x[g]) * std::cos(k * x[g] - 2 * M_PI * w.frequency * t);
+    });
+    const RunResult r = runApp("waveEnergy", caseArg(dir) + " -window '2 6'", dir);
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    const fs::path file = dir / "postProcessing" / "waveEnergy" / "0" / "gauges.dat";
+    const auto rows = readGaugesDat(file);
+    ASSERT_EQ(rows.size(), 4u) << readText(file);
+    // Columns: gauge x xOverLambda t0 t1 periods waves H HoverTarget HoverFirst H13 Hmax a1 window.
+    for (const auto& [g, f] : rows)
+    {
+        ASSERT_EQ(f.size(), 14u) << readText(file);
+        const double xg = x[std::size_t(g - 1)], expected = 2 * a0 * std::exp(-alpha * xg);
+        EXPECT_NEAR(std::stod(f[1]), xg, 1e-12);
+        EXPECT_NEAR(std::stod(f[7]) / expected, 1, 0.005) << "gauge " << g;
+        EXPECT_NEAR(std::stod(f[8]), std::stod(f[7]) / H, 1e-6);
+        EXPECT_NEAR(std::stod(f[9]), std::exp(-alpha * (xg - lambda)), 0.006) << "gauge " << g;
+        EXPECT_EQ(f[13], "given");
+    }
+    const std::string fit = lastLineStartingWith(readText(file), "# decayPerWavelength ");
+    ASSERT_FALSE(fit.empty()) << readText(file);
+    EXPECT_NEAR(std::stod(fit.substr(21)), 0.03, 0.002) << fit;
+    EXPECT_NE(r.out.find("Decay per wavelength: 3"), std::string::npos) << r.out;
+}
+
+// Issue target: gauge noise cannot split the zero-crossing waves. A wave with a second
+// harmonic, with white noise of 10 % of its amplitude added: H within 2 % of the clean
+// record's; counted on the samples as written (-zeroCrossingBand none), the same noisy
+// record gives more waves and an H off by more than 2 %.
+TEST(WaveEnergyApp, noisyGaugeGivesTheCleanHeight)
+{
+    const WaveTank& w = tank();
+    const double a = 0.011;
+    auto wave = [&](double t) {
+        const double th = 2 * M_PI * w.frequency * t;
+        return ramp(t, w.period) * (a * std::cos(th) + 0.1 * a * std::cos(2 * th));
+    };
+    std::mt19937 rng(17);
+    std::normal_distribution<double> noise(0, 0.1 * a);
+    const fs::path clean = tableCase("cleanCase", {2 * lambda}, 18, [&](std::size_t, double t) { return wave(t); });
+    const fs::path noisy = tableCase("noisyCase", {2 * lambda}, 18, [&](std::size_t, double t) { return wave(t) + noise(rng); });
+    auto height = [&](const fs::path& dir, const std::string& extra) {
+        const RunResult r = runApp("waveEnergy", caseArg(dir) + extra, dir);
+        EXPECT_EQ(r.status, 0) << r.out << r.err;
+        return number(readTable1(dir / "postProcessing" / "waveEnergy" / "0" / "table1.csv")["waveHeight_m"][1]);
+    };
+    const double Hc = height(clean, ""), Hn = height(noisy, ""), Hraw = height(noisy, " -zeroCrossingBand none");
+    EXPECT_NEAR(Hc / (2 * a), 1, 0.005);    // crest a (1 + 0.1), trough -a (1 - 0.1)
+    EXPECT_NEAR(Hn / Hc, 1, 0.02);
+    EXPECT_GT(std::fabs(Hraw / Hc - 1), 0.02);
+}
+
+TEST(WaveEnergyApp, optionsOutOfRangeAreRefused)
+{
+    const WaveTank& w = tank();
+    const fs::path dir = tableCase("optionsCase", {2 * lambda, 2.25 * lambda}, 18,
+                                   [&](std::size_t, double t) { return 0.01 * std::sin(2 * M_PI * w.frequency * t); });
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"-gauge 0", "-gauge 0: out of range; valid: 1 .. the number of gauges"},
+        {"-gauge 3", "-gauge 3: the table has gauges 1 .. 2"},
+        {"-margin -1", "-margin -1: out of range; valid: 0 <= margin <= 100 periods"},
+        {"-margin nan", "-margin nan: out of range"},
+        {"-margin 1000", "-margin 1000: out of range"},
+        {"-window '-1 2'", "-window: expected two times t0 < t1 in seconds, 0 <= t0"},
+        {"-window '3 2'", "-window: expected two times t0 < t1"},
+        {"-window '10 20'", "-window \"10 20\": outside the record"},
+        {"-reflectorDistance 0.3", "-reflectorDistance 0.3: out of range; valid: a distance [m] beyond the primary gauge at x = 0.5 m"},
+        {"-reflectorDistance -2", "-reflectorDistance -2: out of range"},
+        {"-hysteresis 2", "-hysteresis 2: out of range; valid: 0 <= h <= 1"},
+        {"-zeroCrossingBand '2 3'", "-zeroCrossingBand '2 3': out of range; valid: \"lo hi\" in multiples of the fundamental with 0 <= lo < 1 < hi <= 50"},
+        {"-zeroCrossingBand 'a b'", "-zeroCrossingBand: expected \"lo hi\""},
+        {"-zeroCrossingBand none -hysteresis 0.2", "-hysteresis applies to the band-passed record"},
+        {"-segments 4", "-segments applies to irregular records only"},
+        {"-irregular -segments 0", "-segments 0: out of range; valid: 1 .. 1000"},
+        {"-irregular -overlap 0.95", "-overlap 0.95: out of range; valid: 0 <= overlap <= 0.9"},
+        {"-irregular -band '0.5 60'", "-band '0.5 60': out of range"},
+        {"-irregular -reflectionGauges '1 1 2'", "-reflectionGauges '1 1 2': out of range; valid: three different gauge numbers"},
+        {"-irregular -reflectionGauges '1 2 5'", "-reflectionGauges: gauge 5 is not in the table (gauges 1 .. 2)"},
+        {"-irregular -reflectorDistance 2", "-reflectorDistance applies to regular waves only"},
+        {"-targetSpectrum nothere.dat", "-targetSpectrum nothere.dat: no such file"},
+    };
+    for (const auto& [options, message] : cases)
+    {
+        const std::string e = expectFails(runApp("waveEnergy", caseArg(dir) + " " + options, dir), message);
+        EXPECT_FALSE(fs::exists(dir / "postProcessing" / "waveEnergy")) << options;
+    }
+}
+
+// -- Irregular records ------------------------------------------------------------------------
+
+TEST(TargetSpectrumFile, readsTwoColumnsAndNamesTheBadLine)
+{
+    std::istringstream good("# written by a wave model\n# f [Hz] S [m^2/Hz]\n0.5 0\n\n1.0 0.02  # peak\n1.5 1e-3\n");
+    const TargetSpectrum t = readTargetSpectrum(good, "t.dat");
+    ASSERT_EQ(t.f.size(), 3u);
+    EXPECT_DOUBLE_EQ(t.S[1], 0.02);
+    auto error = [](const std::string& text) {
+        std::istringstream is(text);
+        try { readTargetSpectrum(is, "t.dat"); }
+        catch (const FatalError& e) { return std::string(e.what()); }
+        return std::string("no error");
+    };
+    EXPECT_NE(error("0.5 0\n1.0\n").find("t.dat:2: expected two numbers 'f S'"), std::string::npos) << error("0.5 0\n1.0\n");
+    EXPECT_NE(error("0.5 0\n1.0 2 3\n").find("t.dat:2: expected two numbers"), std::string::npos);
+    EXPECT_NE(error("0.5 0\n1.0 x\n").find("t.dat:2: '1.0 x' is not two numbers"), std::string::npos);
+    EXPECT_NE(error("0.5 0\n0.4 1\n").find("t.dat:2: f = 0.4 Hz does not increase"), std::string::npos);
+    EXPECT_NE(error("0.5 0\n1.0 -1\n").find("t.dat:2: f = 1.0, S = -1: needs finite f >= 0"), std::string::npos);
+    EXPECT_NE(error("0.5 0\n1.0 nan\n").find("t.dat:2:"), std::string::npos);
+    EXPECT_NE(error("0.5 1\n").find("at least two lines"), std::string::npos);
+    EXPECT_NE(error("0.5 0\n1 0\n").find("zero everywhere"), std::string::npos);
+}
+
+// A JONSWAP sea (Hs 0.03 m, f_p = 1.5 Hz, gamma 3.3, deterministic amplitudes, random
+// phases) and its reflection (K_r = 0.25) at three gauges, the target spectrum in
+// postProcessing/waveModel/targetSpectrum.dat (found without an option): Hm0 at the primary
+// gauge as the target's with the reflection's share (sqrt(1 + K_r^2)) within 3 %, Tp within
+// one bin (f_p / 10), the incident Hm0 of Mansard & Funke within 3 % of the target and K_r within
+// 0.02; spectrum.dat and gauges.dat for every gauge; spectrum.png when matplotlib is there.
+TEST(WaveEnergyApp, irregularRecordAgainstItsTargetSpectrum)
+{
+    const double Hs = 0.03, fp = 1.5, gamma = 3.3, Kr = 0.25, dt = 0.05, duration = 400;
+    const double kp = waveNumber(2 * M_PI * fp, depth), lambdaP = 2 * M_PI / kp;
+    const std::vector<double> x = {1.0, 1.0 + lambdaP / 10, 1.0 + lambdaP / 4};
+    auto shape = [&](double f) {
+        const double s = f <= fp ? 0.07 : 0.09;
+        return std::pow(f, -5) * std::exp(-1.25 * std::pow(fp / f, 4)) *
+               std::pow(gamma, std::exp(-std::pow(f - fp, 2) / (2 * s * s * fp * fp)));
+    };
+    const double df = 1 / duration;
+    std::vector<double> fc, ac, phI, phR;
+    double m0 = 0;
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> u(0, 2 * M_PI);
+    for (double f = 0.3 * fp; f < 5 * fp; f += df) { fc.push_back(f); ac.push_back(shape(f)); m0 += shape(f) * df; }
+    const double scale = std::pow(Hs / 4, 2) / m0;
+    for (double& S : ac) S = std::sqrt(2 * S * scale * df);
+    for (std::size_t i = 0; i < fc.size(); ++i) { phI.push_back(u(rng)); phR.push_back(u(rng)); }
+    const std::size_t n = std::size_t(duration / dt);
+    std::vector<std::vector<double>> eta(3, std::vector<double>(n, 0.0));
+    for (std::size_t c = 0; c < fc.size(); ++c)
+    {
+        const double kc = waveNumber(2 * M_PI * fc[c], depth);
+        const std::complex<double> step = std::polar(1.0, 2 * M_PI * fc[c] * dt);
+        for (std::size_t g = 0; g < 3; ++g)
+        {
+            std::complex<double> zi = std::polar(ac[c], phI[c] - kc * x[g]), zr = std::polar(Kr * ac[c], phR[c] + kc * x[g]);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                eta[g][i] += zi.real() + zr.real();
+                zi *= step;
+                zr *= step;
+            }
+        }
+    }
+    const fs::path dir = freshCase("irregularCase");
+    writeTankFiles(dir, depth, H, lambda);
+    std::vector<double> t(n);
+    for (std::size_t i = 0; i < n; ++i) t[i] = double(i) * dt;
+    writeElevationTable(dir / "postProcessing" / "gauges" / "0" / "surfaceElevation.dat", x, depth, t,
+                        [&](std::size_t g, double ti) { return eta[g][std::size_t(std::lround(ti / dt))]; });
+    {
+        std::ostringstream os;
+        os.precision(10);
+        os << "# JONSWAP Hs 0.03 fp 1.5 gamma 3.3\n# f [Hz] S [m^2/Hz]\n";
+        for (double f = 0.2; f < 8; f += 0.005) os << f << ' ' << (f < 0.3 * fp ? 0.0 : shape(f) * scale) << '\n';
+        writeText(dir / "postProcessing" / "waveModel" / "targetSpectrum.dat", os.str());
+    }
+    const RunResult r = runApp("waveEnergy", "-case '" + dir.string() + "'", dir);
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("Target spectrum"), std::string::npos) << r.out;
+    EXPECT_FALSE(hasNan(r.out)) << r.out;
+    const fs::path out = dir / "postProcessing" / "waveEnergy" / "0";
+    auto rows = readTable1(out / "irregular.csv");
+    EXPECT_NEAR(number(rows["Hm0_m"][0]) / Hs, 1, 0.01);   // the target's own moments, band 0.5 .. 4.5 f_p
+    EXPECT_NEAR(number(rows["Hm0_m"][1]) / (Hs * std::sqrt(1 + Kr * Kr)), 1, 0.03);
+    EXPECT_NEAR(number(rows["Tp_s"][0]), 1 / fp, 1e-9);
+    // Segments of 10 T_p (the default's limit for a long record): bins of f_p / 10.
+    EXPECT_LE(std::fabs(1 / number(rows["Tp_s"][1]) - fp), 1.01 * fp / 10);
+    EXPECT_NE(r.out.find("segments of 133 samples"), std::string::npos) << r.out;
+    EXPECT_NEAR(number(rows["Hm0Incident_m"][1]) / Hs, 1, 0.03);
+    EXPECT_NEAR(number(rows["reflectionCoefficient"][1]), Kr, 0.02);
+    EXPECT_GT(number(rows["Tm01_s"][1]), 0);
+    EXPECT_NEAR(number(rows["Tm02_s"][1]) / number(rows["Tm02_s"][0]), 1, 0.05);
+    EXPECT_NEAR(number(rows["Tz_s"][1]) / number(rows["Tm02_s"][1]), 1, 0.1);   // Rice: Tz ~ Tm02
+    EXPECT_GT(number(rows["Hmax_m"][1]), number(rows["H13_m"][1]));
+    EXPECT_EQ(readGaugesDat(out / "gauges.dat").size(), 3u);
+    EXPECT_TRUE(fs::exists(out / "spectrum.dat"));
+    EXPECT_TRUE(fs::exists(out / "reflectionSpectrum.dat"));
+    if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0)
+    {
+        EXPECT_TRUE(fs::exists(out / "spectrum.png")) << r.out << r.err;
+        EXPECT_GT(fs::file_size(out / "spectrum.png"), 10000u);
+    }
 }

@@ -154,7 +154,11 @@ IrregularGauge analyseIrregularGauge(const ElevationTable& T, std::size_t g, dou
     r.eta = u.values;
     try
     {
-        r.spectrum = welchSpectrum(r.eta, r.dt, {.segments = s.segments, .overlap = s.overlap});
+        WelchOptions welch{.segments = s.segments, .overlap = s.overlap};
+        const double byCount = double(r.eta.size()) / (1 + double(s.segments - 1) * (1 - s.overlap));
+        if (s.maxSegmentPeriods > 0 && s.maxSegmentPeriods / (fp * r.dt) < byCount)
+            welch.segmentLength = std::size_t(std::lround(s.maxSegmentPeriods / (fp * r.dt)));
+        r.spectrum = welchSpectrum(r.eta, r.dt, welch);
         r.parameters = spectralParameters(r.spectrum, s.bandLow * fp, s.bandHigh * fp);
     }
     catch (const std::invalid_argument& ex)
@@ -248,6 +252,7 @@ int runIrregular(const ArgList& args, const CheckedOptions& opt, const fs::path&
     IrregularSettings settings;
     settings.segments = std::size_t(opt.segments);
     settings.overlap = opt.overlap;
+    if (opt.segmentsGiven) settings.maxSegmentPeriods = 0;
     settings.bandLow = opt.band.first;
     settings.bandHigh = opt.band.second;
     settings.crossings = opt.crossings;
@@ -268,7 +273,7 @@ int runIrregular(const ArgList& args, const CheckedOptions& opt, const fs::path&
     else
     {
         const IrregularGauge whole = analyseIrregularGauge(table, primary, table.t.front(), table.t.back(), 1.0,
-                                                           {settings.segments, settings.overlap, 0.0, 1e300, ZeroCrossingChoice{.filter = false}});
+                                                           {settings.segments, settings.overlap, 0.0, 0.0, 1e300, ZeroCrossingChoice{.filter = false}});
         fp = whole.parameters.fp;
         std::cout << "No target spectrum (give -targetSpectrum FILE): f_p = " << fp
                   << " Hz from the primary gauge's whole record\n";
@@ -305,7 +310,7 @@ int runIrregular(const ArgList& args, const CheckedOptions& opt, const fs::path&
               << " Hz; band " << m.fLow << " .. " << m.fHigh << " Hz\n"
               << "    Hm0 = " << m.Hm0 << " m, Tp = " << m.Tp << " s (bin " << m.peakBin << ", f = " << m.fp
               << " Hz; parabolic " << m.TpRefined << " s), Tm01 = " << m.Tm01 << " s, Tm02 = " << m.Tm02 << " s\n"
-              << "    zero up-crossing (" << settings.crossings.describe() << " of f_p): " << P.waves.count
+              << "    zero up-crossing (" << settings.crossings.describe("f_p") << "): " << P.waves.count
               << " waves, H1/3 = " << P.waves.significantHeight << " m, Hmax = " << P.waves.maxHeight << " m, Tz = "
               << P.waves.meanPeriod << " s\n";
 
@@ -438,7 +443,8 @@ int runIrregular(const ArgList& args, const CheckedOptions& opt, const fs::path&
             os << P.spectrum.frequency[k] << ' ' << P.spectrum.density[k] << ' '
                << (target ? interpolateSpectrum(target->f, target->S, P.spectrum.frequency[k]) : 0.0) << '\n';
     });
-    if (target)
+    if (!target) fs::remove(outDir / "targetSpectrum.dat");
+    else
         writeAtomically(outDir / "targetSpectrum.dat", [&](std::ostream& os) {
             os << std::setprecision(10) << "# target spectrum as read from " << target->source << "\n# f [Hz]  S [m^2/Hz]\n";
             for (std::size_t i = 0; i < target->f.size(); ++i) os << target->f[i] << ' ' << target->S[i] << '\n';

@@ -8,7 +8,7 @@
 //   3. for every gauge, the window [x_g / c_g(f_p) + margin T_p, end of the record]
 //      (c_g at the peak frequency: the bulk of the energy has arrived), or -window;
 //   4. the Welch variance spectrum (waveSpectrum.H: Hann, 50 % overlap, 8 segments by
-//      default) and Hm0, Tp (the bin, and the parabolic refinement beside it), Tm01, Tm02
+//      default but none longer than 10 T_p; -segments N: exactly N) and Hm0, Tp (the bin, and the parabolic refinement beside it), Tm01, Tm02
 //      over the band [lo f_p, hi f_p] (-band, default 0.5 .. 4.5); the zero-crossing
 //      waves (band-passed to the same multiples of f_p with a hysteresis, as the regular
 //      analysis): H1/3, Hmax, Tz;
@@ -66,6 +66,10 @@ struct IrregularSettings
 {
     std::size_t segments = 8;
     double overlap = 0.5;
+    // Segments no longer than this many peak periods (0: no limit), so that a long record
+    // averages more segments (a smoother, steadier spectrum, df >= f_p / 10) instead of
+    // resolving bins finer than its statistics can tell apart.
+    double maxSegmentPeriods = 10;
     double bandLow = 0.5, bandHigh = 4.5;   // multiples of f_p
     ZeroCrossingChoice crossings;
 };

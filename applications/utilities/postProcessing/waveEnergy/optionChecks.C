@@ -123,6 +123,7 @@ CheckedOptions checkOptions(const ArgList& args)
     {
         irregularOnly("segments");
         o.segments = args.get<int>("segments");
+        o.segmentsGiven = true;
         if (o.segments < 1 || o.segments > 1000) refuse("segments", std::to_string(o.segments), "1 .. 1000 Welch segments");
     }
     if (args.found("overlap"))

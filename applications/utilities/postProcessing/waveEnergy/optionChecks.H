@@ -9,7 +9,7 @@
 //   -margin P            0 .. 100 periods                       2
 //   -zeroCrossingBand    "lo hi", 0 <= lo < 1 < hi <= 50, or none   "0.5 4.5"
 //   -hysteresis h        0 .. 1 (of the band-passed std)        0.1
-//   -segments N          1 .. 1000 (irregular)                  8
+//   -segments N          1 .. 1000 (irregular)                  8, none longer than 10 T_p
 //   -overlap r           0 .. 0.9 (irregular)                   0.5
 //   -band "lo hi"        0 <= lo < 1 < hi <= 50 (irregular)     "0.5 4.5"
 //   -reflectionGauges    "i j k", three different gauges (irregular)   best conditioned
@@ -41,6 +41,7 @@ struct CheckedOptions
     bool irregularFlag = false;
     std::optional<std::filesystem::path> targetSpectrum;   // given with -targetSpectrum
     int segments = 8;
+    bool segmentsGiven = false;
     double overlap = 0.5;
     std::pair<double, double> band{0.5, 4.5};
     std::optional<std::array<int, 3>> reflectionGauges;    // 1-based

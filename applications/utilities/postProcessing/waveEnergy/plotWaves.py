@@ -9,7 +9,8 @@ analysis window), plotInfo.csv (window, wavelength, ...) and, when present, prof
 elevation.png, spectrum.png and profile.png (the paper's fig. 6) next to them.
 
 For an irregular record (plotInfo.csv has mode,irregular) it reads elevation.csv and
-spectrum.dat ('#' comments, columns f [Hz], S [m^2/Hz], S_target [m^2/Hz]) and writes
+spectrum.dat ('#' comments, columns f [Hz], S [m^2/Hz], S_target [m^2/Hz]) and, when
+present, targetSpectrum.dat (f, S of the target at its own resolution), and writes
 elevation.png and spectrum.png: the measured (Welch) and the target variance spectra.
 Needs matplotlib (Debian python3-matplotlib, installed by etc/installDependencies);
 uses the Agg backend, so no display is needed.
@@ -67,11 +68,13 @@ def irregular(folder, meta):
     fp = float(meta["fp"])
     fig, ax = plt.subplots(figsize=(6.5, 3.8))
     ax.plot(f, S, lw=1.0, label="measured (Welch), Hm0 = %.4g m" % float(meta["Hm0"]))
-    if any(v > 0 for v in St):
+    target = os.path.join(folder, "targetSpectrum.dat")
+    if os.path.exists(target):
         label = "target"
         if meta.get("targetHm0", "none") != "none":
             label += ", Hm0 = %.4g m" % float(meta["targetHm0"])
-        ax.plot(f, St, lw=1.0, ls="--", color="black", label=label)
+        ft, St = dat_columns(target)   # at its own resolution
+        ax.plot(ft, St, lw=1.0, ls="--", color="black", label=label)
     ax.axvline(fp, color="grey", ls=":", lw=0.8)
     ax.set_xlim(0, min(max(f), 4 * fp))
     ax.set_xlabel("f [Hz]")

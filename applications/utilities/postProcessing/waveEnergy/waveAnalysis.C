@@ -76,10 +76,10 @@ WindowChoice chooseWindow(const WaveTank& tank, double xGauge, double reflectorD
     return w;
 }
 
-std::string ZeroCrossingChoice::describe() const
+std::string ZeroCrossingChoice::describe(const std::string& reference) const
 {
     if (!filter) return "every up-crossing of the samples as written";
-    return "band-pass " + num(lowFactor, 3) + " .. " + num(highFactor, 3) + " f1, hysteresis " + num(hysteresis, 3) +
+    return "band-pass " + num(lowFactor, 3) + " .. " + num(highFactor, 3) + " " + reference + ", hysteresis " + num(hysteresis, 3) +
            " sigma";
 }
 

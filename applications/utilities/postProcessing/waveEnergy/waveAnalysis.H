@@ -50,7 +50,7 @@ struct ZeroCrossingChoice
     bool filter = true;
     double lowFactor = 0.5, highFactor = 4.5;
     double hysteresis = 0.1;
-    std::string describe() const;
+    std::string describe(const std::string& reference = "f1") const;   // "band-pass 0.5 .. 4.5 f1, ..."
 };
 
 struct GaugeResult
