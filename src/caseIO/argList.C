@@ -12,11 +12,8 @@
 
 #include <unistd.h>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include "error.H"
+#include "threading.H"
 
 namespace swf {
 
@@ -29,6 +26,9 @@ ArgList::ArgList(std::string executable, std::string synopsis)
     options_.add_options()
         ("case", po::value<std::string>()->value_name("dir"),
          "Case directory (default: the current directory)")
+        ("threads", po::value<int>()->value_name("N"),
+         "OpenMP threads (default: OMP_NUM_THREADS, else one per core); wins over OMP_NUM_THREADS. "
+         "Threads sleep at barriers (OMP_WAIT_POLICY=passive) unless OMP_WAIT_POLICY or GOMP_SPINCOUNT is set")
         ("help", "Print this usage and exit");
 }
 
@@ -183,6 +183,13 @@ void ArgList::parse(int argc, char** argv)
         fail(message);
     }
 
+    if (vm_.count("threads"))
+    {
+        const int n = vm_["threads"].as<int>();
+        if (n < 1) fail("-threads needs a positive number of threads, not " + std::to_string(n));
+        setThreads(n);
+    }
+
     if (vm_.count("case")) caseDir_ = vm_["case"].as<std::string>();
     std::error_code ec;
     if (!fs::is_directory(caseDir_, ec))
@@ -228,12 +235,6 @@ void ArgList::printBanner(std::ostream& os) const
     fs::path casePath = fs::weakly_canonical(fs::absolute(caseDir_, ec), ec);
     if (casePath.empty()) casePath = caseDir_;
 
-#ifdef _OPENMP
-    const int threads = omp_get_max_threads();
-#else
-    const int threads = 1;
-#endif
-
     const std::string rule = "/*---------------------------------------------------------------------------*\\";
     os << rule << "\n"
        << "  sphWaveFoam: SPH numerical wave tank" << "\n"
@@ -245,11 +246,7 @@ void ArgList::printBanner(std::ostream& os) const
        << "Host   : " << host << "\n"
        << "PID    : " << long(::getpid()) << "\n"
        << "Case   : " << casePath.string() << "\n"
-       << "nThreads : " << threads << " (OpenMP"
-#ifndef _OPENMP
-       << " not compiled in"
-#endif
-       << ")\n"
+       << "nThreads : " << threadSummary() << "\n"
        << "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n"
        << std::endl;
 }

@@ -1,9 +1,10 @@
 #pragma once
 // Command-line conventions shared by every application, in OpenFOAM's style:
-//   app [-case DIR] [-time RANGES | -latestTime] [-noZero] [-help] [app options]
+//   app [-case DIR] [-time RANGES | -latestTime] [-noZero] [-threads N] [-help] [app options]
 // Options are single-dash words (double dash also accepted). Built on
 // Boost.Program_options. -help prints the usage and exits 0; an unknown option
-// prints the usage with the nearest option and exits 1.
+// prints the usage with the nearest option and exits 1. -threads N sets the OpenMP
+// threads and wins over OMP_NUM_THREADS (threading.H: the wait policy, the restart).
 
 #include <filesystem>
 #include <functional>
@@ -12,6 +13,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "threading.H"
 #include "timeFolders.H"
 
 namespace swf {
@@ -22,13 +24,14 @@ public:
     ArgList(std::string executable, std::string synopsis);
 
     // Which standard options this application takes (-case and -help always).
-    ArgList& withTimeSelection();     // -time, -latestTime, -noZero
+    ArgList& withTimeSelection();     // -time, -latestTime, -noZero (-threads always)
     // Application-specific options, via Boost.Program_options.
     boost::program_options::options_description_easy_init addOptions();
     // Positional arguments (name, description), e.g. "input" for waveEnergy.
     ArgList& addPositional(const std::string& name, const std::string& description, int maxCount = 1);
 
     // Parses; on -help prints and std::exit(0); on error prints and std::exit(1).
+    // Applies -threads N (setThreads) when given.
     void parse(int argc, char** argv);
 
     const std::filesystem::path& caseDir() const { return caseDir_; }   // default "."

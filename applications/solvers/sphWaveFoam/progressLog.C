@@ -1,4 +1,5 @@
 #include "progressLog.H"
+#include "threading.H"
 
 #include <sys/resource.h>
 
@@ -102,7 +103,8 @@ void ProgressLog::finish() const
     const double wall = wallSeconds();
     const std::size_t n = solver_.particles().size();
     os_ << "\nEnd: " << steps_ << " steps in " << duration(wall) << ", " << std::setprecision(4)
-        << 1000 * wall / std::max(1L, steps_) << " ms per step, " << steps_ * double(n) / std::max(wall, 1e-9)
+        << 1000 * wall / std::max(1L, steps_) << " ms per step on " << threadCount() << " thread"
+        << (threadCount() > 1 ? "s, " : ", ") << steps_ * double(n) / std::max(wall, 1e-9)
         << " particle-steps/s (" << n << " particles), " << solver_.neighbourBuilds()
         << " neighbour searches\n";
     // The pairs of the neighbour list (skin included) at the end, and the peak resident

@@ -1,6 +1,7 @@
 #pragma once
 // What sphWaveFoam tells the user: the case at start, a progress line every few
-// seconds of wall time, the blow-up report, and the profile at the end.
+// seconds of wall time, the blow-up report, and the profile at the end (with the
+// thread count; the banner says where it and the wait policy came from).
 
 #include <chrono>
 #include <iosfwd>

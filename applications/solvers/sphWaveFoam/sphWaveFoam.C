@@ -28,6 +28,7 @@ int main(int argc, char** argv)
 {
     ArgList args("sphWaveFoam", "Weakly compressible SPH wave tank solver with a flap wavemaker");
     args.parse(argc, argv);
+    applyThreadDefaults(argv);   // may restart once with OMP_WAIT_POLICY set (threading.H)
     try
     {
         args.printBanner(std::cout);

@@ -166,6 +166,7 @@ int main(int argc, char** argv)
          "Output file; '-' for stdout (default postProcessing/probeWaves/<first time>/surfaceElevation.dat)")
         ("stdout", "Write the table to stdout only (the log goes to stderr), same as -o -");
     args.parse(argc, argv);
+    applyThreadDefaults(argv);   // may restart once with OMP_WAIT_POLICY set (threading.H)
 
     const bool toStdout = args.found("stdout") || (args.found("o") && args.get<std::string>("o") == "-");
     std::ostream& log = toStdout ? std::cerr : std::cout;

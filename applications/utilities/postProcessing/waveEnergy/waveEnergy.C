@@ -104,6 +104,7 @@ int main(int argc, char** argv)
          "Periods added to ramp + travel time before the automatic window starts")
         ("noPlots", "Do not make the PNG plots");
     args.parse(argc, argv);
+    applyThreadDefaults(argv);   // may restart once with OMP_WAIT_POLICY set (threading.H)
 
     try
     {

@@ -44,6 +44,7 @@ int main(int argc, char** argv)
 {
     ArgList args("blockParticles", "Generate the initial particles of a case from system/blockParticlesDict");
     args.parse(argc, argv);
+    applyThreadDefaults(argv);   // may restart once with OMP_WAIT_POLICY set (threading.H)
     try
     {
         args.printBanner(std::cout);

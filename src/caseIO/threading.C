@@ -1,0 +1,125 @@
+#include "threading.H"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+
+#include <unistd.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace swf {
+
+namespace {
+
+bool threadsOption = false;         // -threads was given
+std::string application;            // argv[0]'s name, for "default of sphWaveFoam"
+std::string restartFailure;         // why the restart did not happen, if it failed
+
+std::string environment(const char* name)
+{
+    const char* v = std::getenv(name);
+    return v ? std::string(v) : std::string();
+}
+
+std::string marker() { return std::string(waitPolicyVariable) + "=" + waitPolicyDefault; }
+
+// The user set a wait policy of their own: a non-empty OMP_WAIT_POLICY that is not the
+// one the restart put there, or any GOMP_SPINCOUNT.
+bool userWaitPolicy()
+{
+    const std::string policy = environment(waitPolicyVariable);
+    if (!environment("GOMP_SPINCOUNT").empty()) return true;
+    if (policy.empty()) return false;
+    return environment(threadDefaultsMarker) != marker() || policy != waitPolicyDefault;
+}
+
+std::string baseName(const char* path)
+{
+    std::string s = path ? path : "";
+    const std::size_t slash = s.rfind('/');
+    return slash == std::string::npos ? s : s.substr(slash + 1);
+}
+
+} // namespace
+
+int threadCount()
+{
+#ifdef _OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+}
+
+void setThreads(int n)
+{
+#ifdef _OPENMP
+    omp_set_num_threads(n);
+#endif
+    (void)n;
+    threadsOption = true;
+}
+
+void applyThreadDefaults(char** argv)
+{
+    application = baseName(argv && argv[0] ? argv[0] : "");
+#ifdef _OPENMP
+    if (threadCount() < 2 || userWaitPolicy()) return;
+    if (std::getenv(threadDefaultsMarker)) return;   // restarted already: never loop
+    if (::setenv(waitPolicyVariable, waitPolicyDefault, 1) != 0
+        || ::setenv(threadDefaultsMarker, marker().c_str(), 1) != 0)
+    {
+        restartFailure = std::strerror(errno);
+        return;
+    }
+    std::cout.flush();
+    std::cerr.flush();
+    ::execv("/proc/self/exe", argv);
+    // Still here: the runtime keeps the policy it read at start; say so in the log.
+    restartFailure = std::string("/proc/self/exe: ") + std::strerror(errno);
+    ::unsetenv(waitPolicyVariable);
+    ::unsetenv(threadDefaultsMarker);
+#endif
+}
+
+std::string threadSummary()
+{
+    const int n = threadCount();
+    std::string s = std::to_string(n);
+#ifndef _OPENMP
+    return s + " (OpenMP not compiled in)";
+#else
+    if (threadsOption) s += " (-threads)";
+    else if (!environment("OMP_NUM_THREADS").empty()) s += " (OMP_NUM_THREADS)";
+    else s += " (one per core; -threads or OMP_NUM_THREADS to change)";
+
+    const std::string policy = environment(waitPolicyVariable);
+    const std::string spin = environment("GOMP_SPINCOUNT");
+    if (userWaitPolicy())
+    {
+        s += ", wait policy";
+        if (!policy.empty()) s += " " + policy + " (OMP_WAIT_POLICY)";
+        if (!spin.empty()) s += (policy.empty() ? " " : ", ") + std::string("spin count ") + spin + " (GOMP_SPINCOUNT)";
+    }
+    else if (!policy.empty())
+    {
+        const std::string who = application.empty() ? std::string("the applications") : application;
+        s += ", wait policy " + policy + " (default of " + who + "; set OMP_WAIT_POLICY to change)";
+    }
+    else if (n < 2)
+        s += ", no wait policy needed on one thread";
+    else
+    {
+        s += ", wait policy: the OpenMP runtime's default (threads spin before they sleep)";
+        if (!restartFailure.empty())
+            s += "; the restart with " + marker() + " failed (" + restartFailure + "): set it in the environment";
+    }
+    return s;
+#endif
+}
+
+} // namespace swf
