@@ -7,7 +7,8 @@
 # so a drift of the background load spreads over all of them):
 #   1 thread            OMP_NUM_THREADS=1
 #   N, runtime default  GOMP_SPINCOUNT=300000 (libgomp's own default: spin ~ms, then sleep)
-#   N, spin 10000       GOMP_SPINCOUNT=10000 (a short spin)
+#   N, spin 10000       GOMP_SPINCOUNT=10000 (a short spin, ~0.1 ms)
+#   N, spin 1000        GOMP_SPINCOUNT=1000 (~10 us)
 #   N, applications     no variable: the applications' default (OMP_WAIT_POLICY=passive)
 # with N = nproc. Prints the median ms per step of each, its range and the run count.
 #
@@ -71,9 +72,10 @@ sed -i "s/^endTime .*/endTime $(awk -v d="$dt" -v n="$steps" 'BEGIN { print d * 
 configs=("1 thread|OMP_NUM_THREADS=1"
          "$n, runtime default|OMP_NUM_THREADS=$n GOMP_SPINCOUNT=300000"
          "$n, spin 10000|OMP_NUM_THREADS=$n GOMP_SPINCOUNT=10000"
+         "$n, spin 1000|OMP_NUM_THREADS=$n GOMP_SPINCOUNT=1000"
          "$n, applications|OMP_NUM_THREADS=$n")
 
-echo "busyCore.sh: $(grep -m1 '^Particles' log.calibrate | cut -d, -f1), $steps steps of dt = $dt s, $repeats repeats," \
+echo "busyCore.sh: $(awk '/^Particles/ { print $2; exit }' log.calibrate) particles, $steps steps of dt = $dt s, $repeats repeats," \
      "$n cores ($(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')), busy loop ${pin:+pinned to core $pin}${pin:-unpinned}"
 echo "load before: $(uptime)"
 results="$work/results.txt"; : > "$results"

@@ -27,14 +27,22 @@ std::string environment(const char* name)
 
 std::string marker() { return std::string(waitPolicyVariable) + "=" + waitPolicyDefault; }
 
-// The user set a wait policy of their own: a non-empty OMP_WAIT_POLICY that is not the
-// one the restart put there, or any GOMP_SPINCOUNT.
+// The variable holds the value the restart put there (not the user's).
+bool setByDefaults(const char* name)
+{
+    return name == std::string(waitPolicyVariable) && environment(name) == waitPolicyDefault
+           && environment(threadDefaultsMarker) == marker();
+}
+
+// The two variables of libgomp's waiting; empty counts as unset.
+constexpr const char* waitVariables[] = {"OMP_WAIT_POLICY", "GOMP_SPINCOUNT"};
+
+// The user set a wait policy: a variable of the two is set, and not by the restart.
 bool userWaitPolicy()
 {
-    const std::string policy = environment(waitPolicyVariable);
-    if (!environment("GOMP_SPINCOUNT").empty()) return true;
-    if (policy.empty()) return false;
-    return environment(threadDefaultsMarker) != marker() || policy != waitPolicyDefault;
+    for (const char* name : waitVariables)
+        if (!environment(name).empty() && !setByDefaults(name)) return true;
+    return false;
 }
 
 std::string baseName(const char* path)
@@ -97,19 +105,19 @@ std::string threadSummary()
     else if (!environment("OMP_NUM_THREADS").empty()) s += " (OMP_NUM_THREADS)";
     else s += " (one per core; -threads or OMP_NUM_THREADS to change)";
 
-    const std::string policy = environment(waitPolicyVariable);
-    const std::string spin = environment("GOMP_SPINCOUNT");
-    if (userWaitPolicy())
+    std::string policy;
+    for (const char* name : waitVariables)
     {
-        s += ", wait policy";
-        if (!policy.empty()) s += " " + policy + " (OMP_WAIT_POLICY)";
-        if (!spin.empty()) s += (policy.empty() ? " " : ", ") + std::string("spin count ") + spin + " (GOMP_SPINCOUNT)";
+        const std::string value = environment(name);
+        if (value.empty()) continue;
+        policy += policy.empty() ? ", wait policy " : ", ";
+        policy += name == std::string("GOMP_SPINCOUNT") ? "spin count " + value : value;
+        if (!setByDefaults(name)) policy += " (" + std::string(name) + ")";
+        else
+            policy += " (default of " + (application.empty() ? std::string("the applications") : application)
+                      + "; set OMP_WAIT_POLICY to change)";
     }
-    else if (!policy.empty())
-    {
-        const std::string who = application.empty() ? std::string("the applications") : application;
-        s += ", wait policy " + policy + " (default of " + who + "; set OMP_WAIT_POLICY to change)";
-    }
+    if (!policy.empty()) s += policy;
     else if (n < 2)
         s += ", no wait policy needed on one thread";
     else

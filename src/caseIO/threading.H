@@ -5,8 +5,8 @@
 // Threads: the -threads option (ArgList) wins over OMP_NUM_THREADS, which wins over
 // the OpenMP runtime's default (one thread per core the process may run on).
 //
-// Wait policy: with the runtime's default, GCC's OpenMP threads spin for about
-// 300,000 iterations (milliseconds) at every barrier before they sleep. When another
+// Wait policy: with the runtime's default, GCC's OpenMP threads spin for 300,000
+// iterations (a few milliseconds) at every barrier before they sleep. When another
 // process holds one of the cores, the spinning thread takes the time slice that its
 // late partner needs, and a 2-thread run gets several times slower than one thread.
 // The applications therefore run with OMP_WAIT_POLICY=passive unless the user set
@@ -16,7 +16,9 @@
 // with the same arguments and the same PID. SWF_THREAD_DEFAULTS (the variables set,
 // e.g. "OMP_WAIT_POLICY=passive") marks the restarted process, so it never loops,
 // and tells a child application that the setting is the default and not the user's.
-// A run on one thread waits for no one and is not restarted.
+// A run on one thread waits for no one and is not restarted. The restart costs about
+// 7 ms of CPU per start. Under valgrind, set OMP_WAIT_POLICY: a restarted program
+// would run outside the tool.
 //
 //   int main(int argc, char** argv)
 //   {
