@@ -12,24 +12,27 @@
 #   N, applications     no variable: the applications' default (OMP_WAIT_POLICY=passive)
 # with N = nproc. Prints the median ms per step of each, its range and the run count.
 #
-#   bench/busyCore.sh CASE STEPS REPEATS [-pin CORE]
+#   bench/busyCore.sh CASE STEPS REPEATS [-pin CORE] [-config "NAME|VAR=VALUE ..."]...
 #
 #   CASE     a case made by tutorials/flapWaveTank/makeCase (copied, never changed),
 #            e.g. tutorials/flapWaveTank/makeCase 0.25 -o /tmp/flap && bench/busyCore.sh /tmp/flap 300 5
 #   STEPS    time steps per run (the end time is set from the first step's dt)
 #   REPEATS  runs of each configuration in each situation (medians: at least 5)
 #   -pin     run the busy loop on this core only (default: wherever the scheduler puts it)
+#   -config  a configuration of one's own instead of the four above (repeatable), e.g.
+#            -config "dynamic|OMP_NUM_THREADS=2 OMP_SCHEDULE=dynamic,64"
 # Executables from $SWF_BUILD_DIR/bin (default build/bin); work in $SWF_BENCH_DIR
 # (default /tmp/swfBench).
 #------------------------------------------------------------------------------
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"; root="$here/.."
-[ $# -ge 3 ] || { sed -n 3,23p "$0"; exit 1; }
+[ $# -ge 3 ] || { sed -n 3,25p "$0"; exit 1; }
 source="$(cd "$1" && pwd)"; steps="$2"; repeats="$3"; shift 3
-pin=""
+pin=""; configs=()
 while [ $# -gt 0 ]; do
     case "$1" in
         -pin) pin="$2"; shift 2 ;;
+        -config) configs+=("$2"); shift 2 ;;
         *) echo "busyCore.sh: unknown option $1" >&2; exit 1 ;;
     esac
 done
@@ -69,7 +72,7 @@ dt=$(awk '/^Step / { for (i = 1; i <= NF; ++i) if ($i == "dt") { print $(i + 2);
 find . -maxdepth 1 -name '[0-9]*' ! -name 0 -exec rm -rf {} +
 sed -i "s/^endTime .*/endTime $(awk -v d="$dt" -v n="$steps" 'BEGIN { print d * n * 0.99999 }');/" system/controlDict
 
-configs=("1 thread|OMP_NUM_THREADS=1"
+[ ${#configs[@]} -gt 0 ] || configs=("1 thread|OMP_NUM_THREADS=1"
          "$n, runtime default|OMP_NUM_THREADS=$n GOMP_SPINCOUNT=300000"
          "$n, spin 10000|OMP_NUM_THREADS=$n GOMP_SPINCOUNT=10000"
          "$n, spin 1000|OMP_NUM_THREADS=$n GOMP_SPINCOUNT=1000"
