@@ -108,6 +108,7 @@ int main(int argc, char** argv)
          "Irregular: the three gauges of the Mansard-Funke reflection (default: the best-conditioned three)")
         ("noPlots", "Do not make the PNG plots");
     args.parse(argc, argv);
+    applyThreadDefaults(argv);   // may restart once with OMP_WAIT_POLICY set (threading.H)
 
     try
     {
