@@ -33,7 +33,21 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
+# MPI is optional: without it everything builds, src/parallel as a single rank, and
+# the multi-rank tests are skipped. SWF_USE_MPI=OFF builds as if it were absent.
+option(SWF_USE_MPI "Use MPI for parallel runs when it is found" ON)
+if(SWF_USE_MPI)
+  set(MPI_CXX_SKIP_MPICXX TRUE)    # the C API only: no deprecated C++ bindings
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  message(STATUS "MPI ${MPI_CXX_VERSION} found (${MPIEXEC_EXECUTABLE}): parallel runs enabled")
+else()
+  message(STATUS "MPI not found (install libopenmpi-dev openmpi-bin): serial build, parallel tests skipped")
+endif()
+
 add_subdirectory(src)
+add_subdirectory(src/parallel)
 add_subdirectory(applications)
 
 if(SWF_BUILD_TESTS)
@@ -45,4 +59,7 @@ endif()
 if(SWF_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+  if(MPI_CXX_FOUND)
+    add_subdirectory(bench/mpi)
+  endif()
 endif()
