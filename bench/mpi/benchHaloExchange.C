@@ -98,6 +98,9 @@ int main(int argc, char** argv)
 
     Halo halo;
     halo.build(comm, slabs, P, width * dx);
+    const double ghostsMean = double(comm.sum(std::int64_t(halo.nGhosts()))) / comm.size();
+    const std::int64_t ghostsMax = comm.max(std::int64_t(halo.nGhosts()));
+    const double bytesMax = double(comm.max(std::int64_t(halo.bytesPerRefresh())));
     const Stats refresh = over(comm, timed(repeats, [&] { halo.refresh(comm, P); }));
     const Stats reduce = over(comm, timed(repeats, [&] { (void)globalTimeStep(comm, 1e-4 * (comm.rank() + 1)); }));
     // A rebuild moves each particle by a fifth of dx first, as between two searches.
@@ -108,9 +111,6 @@ int main(int argc, char** argv)
         halo.build(comm, slabs, P, width * dx);
     }));
 
-    const double ghostsMean = double(comm.sum(std::int64_t(halo.nGhosts()))) / comm.size();
-    const std::int64_t ghostsMax = comm.max(std::int64_t(halo.nGhosts()));
-    const double bytesMax = double(comm.max(std::int64_t(halo.bytesPerRefresh())));
     if (comm.master())
     {
         std::printf("ranks,particles,depth,haloWidthDx,ghostsMean,ghostsMax,bytesPerRefreshMax,"

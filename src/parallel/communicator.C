@@ -85,14 +85,25 @@ std::int64_t Communicator::min(std::int64_t v) const { return allReduce(v, Reduc
 std::int64_t Communicator::max(std::int64_t v) const { return allReduce(v, Reduction::max, size_); }
 std::int64_t Communicator::sum(std::int64_t v) const { return allReduce(v, Reduction::sum, size_); }
 
-void Communicator::sum(std::vector<std::int64_t>& v) const
+namespace {
+
+template<class T>
+void allReduceInPlace(std::vector<T>& v, Reduction op, int size)
 {
 #ifdef SWF_HAVE_MPI
-    if (size_ > 1 && !v.empty())
-        check(MPI_Allreduce(MPI_IN_PLACE, v.data(), mpiCount(v.size(), "sum"), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD),
-              "MPI_Allreduce");
+    if (size == 1 || v.empty()) return;
+    const MPI_Datatype type = std::is_same_v<T, double> ? MPI_DOUBLE : MPI_INT64_T;
+    const MPI_Op mpiOp = op == Reduction::min ? MPI_MIN : op == Reduction::max ? MPI_MAX : MPI_SUM;
+    check(MPI_Allreduce(MPI_IN_PLACE, v.data(), mpiCount(v.size(), "reduction"), type, mpiOp, MPI_COMM_WORLD),
+          "MPI_Allreduce");
 #endif
 }
+
+} // namespace
+
+void Communicator::sum(std::vector<std::int64_t>& v) const { allReduceInPlace(v, Reduction::sum, size_); }
+void Communicator::min(std::vector<double>& v) const { allReduceInPlace(v, Reduction::min, size_); }
+void Communicator::max(std::vector<double>& v) const { allReduceInPlace(v, Reduction::max, size_); }
 
 std::vector<unsigned char> Communicator::allGatherBytes(std::span<const unsigned char> mine,
                                                         std::vector<std::size_t>* offsets) const

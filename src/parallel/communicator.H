@@ -42,8 +42,10 @@ public:
     std::int64_t min(std::int64_t v) const;
     std::int64_t max(std::int64_t v) const;
     std::int64_t sum(std::int64_t v) const;
-    // Element-wise sum over the ranks, in place (every rank passes the same size).
+    // Element-wise over the ranks, in place (every rank passes the same size).
     void sum(std::vector<std::int64_t>& v) const;
+    void min(std::vector<double>& v) const;
+    void max(std::vector<double>& v) const;
 
     // Every rank's bytes, concatenated in rank order; offsets (size()+1 entries) delimit them.
     std::vector<unsigned char> allGatherBytes(std::span<const unsigned char> mine,

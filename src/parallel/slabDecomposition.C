@@ -121,6 +121,26 @@ SlabDecomposition SlabDecomposition::balanced(const Communicator& comm, const st
         cuts[k] = target[k] - below <= through - target[k] ? sub.edge(s) : sub.edge(s + 1);
         if (k > 0) cuts[k] = std::max(cuts[k], cuts[k - 1]);
     }
+
+    // Each cut midway between the particles on its two sides, the counts unchanged: no
+    // particle sits next to a cut (to cross it back and forth with tiny motions, or to
+    // make one more column of ghosts). Slab k's particles give the last one below cut k
+    // and the first one at or above cut k-1; an empty slab gives neither, its cuts stay.
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> below(cuts.size(), -inf), above(cuts.size(), inf);
+    for (std::size_t i = 0; i < nOwned; ++i)
+    {
+        const std::size_t k = std::size_t(std::upper_bound(cuts.begin(), cuts.end(), x[i]) - cuts.begin());
+        if (k < cuts.size()) below[k] = std::max(below[k], x[i]);
+        if (k > 0) above[k - 1] = std::min(above[k - 1], x[i]);
+    }
+    comm.max(below);
+    comm.min(above);
+    for (std::size_t k = 0; k < cuts.size(); ++k)
+    {
+        const double middle = 0.5 * (below[k] + above[k]);
+        if (std::isfinite(middle) && middle > below[k]) cuts[k] = middle;
+    }
     return SlabDecomposition(std::move(cuts));
 }
 

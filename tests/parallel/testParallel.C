@@ -109,6 +109,14 @@ TEST(SlabDecomposition, balancedByCountWithinOneColumn)
     ASSERT_EQ(int(cuts.size()), d.comm.size() - 1);
     EXPECT_TRUE(std::is_sorted(cuts.begin(), cuts.end()));
     EXPECT_EQ(d.misplaced(), 0u);
+    // Each cut midway between the columns on its two sides.
+    for (double cut : cuts)
+    {
+        double below = -1e300, above = 1e300;
+        for (double x : d.ref.x) (x < cut ? below : above) = x < cut ? std::max(below, x) : std::min(above, x);
+        EXPECT_NEAR(cut - below, 0.5 * dx, 1e-12) << "cut at " << cut;
+        EXPECT_NEAR(above - cut, 0.5 * dx, 1e-12) << "cut at " << cut;
+    }
 
     // Within the threshold, and better: off by at most one column (31 particles) per rank.
     const double imb = imbalance(d.comm, d.P.size());
