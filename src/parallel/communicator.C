@@ -102,6 +102,7 @@ void allReduceInPlace(std::vector<T>& v, Reduction op, int size)
 } // namespace
 
 void Communicator::sum(std::vector<std::int64_t>& v) const { allReduceInPlace(v, Reduction::sum, size_); }
+void Communicator::sum(std::vector<double>& v) const { allReduceInPlace(v, Reduction::sum, size_); }
 void Communicator::min(std::vector<double>& v) const { allReduceInPlace(v, Reduction::min, size_); }
 void Communicator::max(std::vector<double>& v) const { allReduceInPlace(v, Reduction::max, size_); }
 

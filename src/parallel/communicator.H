@@ -44,6 +44,7 @@ public:
     std::int64_t sum(std::int64_t v) const;
     // Element-wise over the ranks, in place (every rank passes the same size).
     void sum(std::vector<std::int64_t>& v) const;
+    void sum(std::vector<double>& v) const;        // e.g. gauges: the owning rank's value, zeros elsewhere
     void min(std::vector<double>& v) const;
     void max(std::vector<double>& v) const;
 

@@ -7,10 +7,11 @@ namespace swf {
 
 double globalTimeStep(const Communicator& comm, double localDt) { return comm.min(localDt); }
 
-double globalMaxSpeed(const Communicator& comm, const ParticleSet& P, std::size_t nOwned)
+double globalMaxSpeed(const Communicator& comm, const ParticleSet& P, std::size_t nOwned, std::optional<ParticleType> type)
 {
     double v2 = 0;
-    for (std::size_t i = 0; i < nOwned; ++i) v2 = std::max(v2, P.u[i] * P.u[i] + P.w[i] * P.w[i]);
+    for (std::size_t i = 0; i < nOwned; ++i)
+        if (!type || P.type[i] == std::uint8_t(*type)) v2 = std::max(v2, P.u[i] * P.u[i] + P.w[i] * P.w[i]);
     return std::sqrt(comm.max(v2));
 }
 

@@ -18,8 +18,9 @@ namespace swf {
 // The smallest of the ranks' admissible time steps.
 double globalTimeStep(const Communicator& comm, double localDt);
 
-// max |v| over every rank's owned particles (0 when there are none).
-double globalMaxSpeed(const Communicator& comm, const ParticleSet& P, std::size_t nOwned);
+// max |v| over every rank's owned particles, of one type when given (0 when there are none).
+double globalMaxSpeed(const Communicator& comm, const ParticleSet& P, std::size_t nOwned,
+                      std::optional<ParticleType> type = std::nullopt);
 
 // Sum of mass over every rank's owned particles, of one type when given.
 double globalMass(const Communicator& comm, const ParticleSet& P, std::size_t nOwned,

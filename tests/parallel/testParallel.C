@@ -400,16 +400,29 @@ TEST(Reductions, timeStepSpeedMassAndBlowUpAreGlobal)
     // The smallest step is the last rank's: rank 0 learns it only through the reduction.
     EXPECT_DOUBLE_EQ(globalTimeStep(d.comm, 1.0 - 0.1 * me), 1.0 - 0.1 * (n - 1));
 
-    double vmax = 0, mass = 0, fluidMass = 0;
+    double vmax = 0, wallVmax = 0, mass = 0, fluidMass = 0;
     for (std::size_t q = 0; q < d.ref.size(); ++q)
     {
-        vmax = std::max(vmax, std::sqrt(d.ref.u[q] * d.ref.u[q] + d.ref.w[q] * d.ref.w[q]));
+        const double v = std::sqrt(d.ref.u[q] * d.ref.u[q] + d.ref.w[q] * d.ref.w[q]);
+        vmax = std::max(vmax, v);
+        if (d.ref.type[q] == std::uint8_t(ParticleType::wall)) wallVmax = std::max(wallVmax, v);
         mass += d.ref.mass[q];
         if (d.ref.isFluid(q)) fluidMass += d.ref.mass[q];
     }
     EXPECT_DOUBLE_EQ(globalMaxSpeed(d.comm, d.P, d.P.size()), vmax);
+    EXPECT_DOUBLE_EQ(globalMaxSpeed(d.comm, d.P, d.P.size(), ParticleType::wall), wallVmax);
+    EXPECT_LT(wallVmax, vmax);
     EXPECT_NEAR(globalMass(d.comm, d.P, d.P.size()), mass, 1e-13 * mass);
     EXPECT_NEAR(globalMass(d.comm, d.P, d.P.size(), ParticleType::fluid), fluidMass, 1e-13 * fluidMass);
+
+    // Gauges: each value from the rank that owns the gauge's x, zeros from the others.
+    const std::vector<double> gaugeX{0.05, 0.995, 1.005, 1.5, 1.99};
+    std::vector<double> gauges(gaugeX.size(), 0.0);
+    for (std::size_t g = 0; g < gaugeX.size(); ++g)
+        if (d.slabs.ownerOf(gaugeX[g]) == me) gauges[g] = 10.0 * gaugeX[g] + me;
+    d.comm.sum(gauges);
+    for (std::size_t g = 0; g < gaugeX.size(); ++g)
+        EXPECT_DOUBLE_EQ(gauges[g], 10.0 * gaugeX[g] + d.slabs.ownerOf(gaugeX[g])) << "gauge " << g;
 
     const BlowUp none = globalBlowUp(d.comm, lowestNonFiniteId(d.P, d.P.size()));
     EXPECT_FALSE(none.found);
