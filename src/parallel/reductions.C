@@ -23,9 +23,9 @@ double globalMass(const Communicator& comm, const ParticleSet& P, std::size_t nO
     return comm.sum(m);
 }
 
-BlowUp globalBlowUp(const Communicator& comm, std::int64_t lowestFlaggedId)
+GlobalBlowUp globalBlowUp(const Communicator& comm, std::int64_t lowestFlaggedId)
 {
-    BlowUp b;
+    GlobalBlowUp b;
     b.id = comm.min(lowestFlaggedId);
     if (b.id == noBlowUp) { b.id = -1; return b; }
     b.found = true;

@@ -27,7 +27,7 @@ double globalMass(const Communicator& comm, const ParticleSet& P, std::size_t nO
                   std::optional<ParticleType> type = std::nullopt);
 
 // Where a run went wrong: the lowest id of the particles any rank flagged, and its rank.
-struct BlowUp
+struct GlobalBlowUp
 {
     bool found = false;
     std::int64_t id = -1;
@@ -38,7 +38,7 @@ constexpr std::int64_t noBlowUp = std::numeric_limits<std::int64_t>::max();
 
 // Every rank passes the lowest id it flagged, or noBlowUp. One allreduce when nothing
 // was flagged (every step), a second only to find the rank.
-BlowUp globalBlowUp(const Communicator& comm, std::int64_t lowestFlaggedId);
+GlobalBlowUp globalBlowUp(const Communicator& comm, std::int64_t lowestFlaggedId);
 
 // The lowest id among owned particles with a position, velocity, density or pressure
 // that is not finite; noBlowUp when all are.

@@ -424,7 +424,7 @@ TEST(Reductions, timeStepSpeedMassAndBlowUpAreGlobal)
     for (std::size_t g = 0; g < gaugeX.size(); ++g)
         EXPECT_DOUBLE_EQ(gauges[g], 10.0 * gaugeX[g] + d.slabs.ownerOf(gaugeX[g])) << "gauge " << g;
 
-    const BlowUp none = globalBlowUp(d.comm, lowestNonFiniteId(d.P, d.P.size()));
+    const GlobalBlowUp none = globalBlowUp(d.comm, lowestNonFiniteId(d.P, d.P.size()));
     EXPECT_FALSE(none.found);
 
     // Bad values on particles spread over the tank; the report names the lowest id and its rank.
@@ -434,13 +434,13 @@ TEST(Reductions, timeStepSpeedMassAndBlowUpAreGlobal)
     spoil(4000, [&](std::size_t i) { d.P.p[i] = std::numeric_limits<double>::quiet_NaN(); });
     spoil(1234, [&](std::size_t i) { d.P.rho[i] = std::numeric_limits<double>::infinity(); });
     spoil(777, [&](std::size_t i) { d.P.u[i] = std::numeric_limits<double>::quiet_NaN(); });
-    const BlowUp first = globalBlowUp(d.comm, lowestNonFiniteId(d.P, d.P.size()));
+    const GlobalBlowUp first = globalBlowUp(d.comm, lowestNonFiniteId(d.P, d.P.size()));
     EXPECT_TRUE(first.found);
     EXPECT_EQ(first.id, 777);
     EXPECT_EQ(first.rank, d.slabs.ownerOf(d.ref.x[777]));
 
     spoil(50, [&](std::size_t i) { d.P.z[i] = -std::numeric_limits<double>::infinity(); });
-    const BlowUp lower = globalBlowUp(d.comm, lowestNonFiniteId(d.P, d.P.size()));
+    const GlobalBlowUp lower = globalBlowUp(d.comm, lowestNonFiniteId(d.P, d.P.size()));
     EXPECT_EQ(lower.id, 50);
     EXPECT_EQ(lower.rank, d.slabs.ownerOf(d.ref.x[50]));
 }
