@@ -13,46 +13,50 @@
 //       ramp             { type tanh; duration 0.477; }   // tanh | cosine | none; in periods
 //   }
 //
-// The other of period and wavelength comes from the finite-depth dispersion relation
-// w^2 = g k tanh(kd). The stroke S = H / (H/S) from the hinged-flap transfer function
-// (physics.md eq. 20), theta0 = atan(s/(d - l)), l the hinge height. The flap turns
-// rigidly about the hinge (physics.md eq. 21):
-//   theta(t) = theta0 R(t) sin(w t)
-// with R the ramp: tanh: R = tanh(3 t / (duration T)) (0.995 at the end of the ramp;
-// the paper's tanh(w t) is duration = 3/(2 pi) = 0.477 periods); cosine:
-// R = (1 - cos(pi t / (duration T)))/2 until the end, then 1; none: R = 1.
+// or, for any wave model of waveModels.H (irregular, focused, paddleTimeSeries, regular),
+// a waveModel sub-dictionary instead of waveHeight and wavePeriod:
+//
+//   wavemaker
+//   {
+//       type flap;  body flap;  hinge (0 0 0);  waterDepth 0.5;
+//       waveModel { type irregular; spectrum JONSWAP; Hs 0.05; Tp 1.2; gamma 3.3; duration 60; }
+//   }
+//
+// Each component a_n (k_n, w_n, phi_n) of the model gets the stroke S_n = 2 a_n / (H/S)_n
+// from the hinged-flap transfer function (physics.md eq. 20, hinge height l), the
+// excursion s_n = S_n/2 (or S_n, strokeConvention paper) at the still-water level and
+// the angle theta_n = atan(s_n / (d - l)). The flap turns rigidly about the hinge
+// (physics.md eq. 21) by the superposition of the components (linear theory)
+//   theta(t) = R(t) sum_n theta_n sin(w_n t - phi_n)
+// with R the ramp (wavemaker.H). A regular wave is one component: theta0 R sin(w t).
+// A paddleTimeSeries gives theta(t) itself (quantity angle) or the excursion X(t) at the
+// still-water level (quantity stroke, theta = atan(X / (d - l))).
 // Particles carry the exact velocity and acceleration of that rotation.
 
-#include "bodyMotion.H"
+#include "wavemaker.H"
 #include "wavemakerTransfer.H"
 
 namespace swf {
 
-class FlapWavemaker : public BodyMotion
+class FlapWavemaker : public Wavemaker
 {
 public:
     FlapWavemaker(const ParticleSet& particles, const Dictionary& dict, double g);
 
     Kinematics kinematics(double x0, double z0, double t) const override;
     void report(std::ostream& os) const override;
-    double waveCelerity() const override { return wavelength_ / period_; }
 
     double angle(double t) const;            // theta(t) [rad]
+    // Angle amplitude [rad]: theta0 of a regular wave, sum_n |theta_n| (the largest angle
+    // the components can reach together) of a spectrum.
     double theta0() const { return theta0_; }
-    double period() const { return period_; }
-    double wavelength() const { return wavelength_; }
-    double waterDepth() const { return depth_; }
-    double waveHeight() const { return height_; }
 
 private:
-    enum class Ramp { tanh, cosine, none };
-    double hingeX_ = 0, hingeZ_ = 0, depth_ = 0, height_ = 0, period_ = 0, wavelength_ = 0;
-    double omega_ = 0, theta0_ = 0, rampDuration_ = 0, transfer_ = 0, stroke_ = 0;
+    double hingeX_ = 0, hingeZ_ = 0, theta0_ = 0, transfer_ = 0, stroke_ = 0;
     StrokeConvention convention_ = StrokeConvention::linearTheory;
-    Ramp ramp_ = Ramp::tanh;
 
-    // R, dR/dt, d2R/dt2.
-    void rampValue(double t, double& R, double& dR, double& d2R) const;
+    struct Angle { double theta, rate, acceleration; };
+    Angle angleOf(double t) const;
 };
 
 } // namespace swf

@@ -216,3 +216,123 @@ TEST(FlapWavemaker, misspeltKeywordIsRefused)
         EXPECT_NE(m.find("did you mean 'waveHeight'"), std::string::npos) << m;
     }
 }
+
+namespace {
+
+// The flap's motion as it was computed before the wave models (theta0 R(t) sin(w t)
+// with the ramp of the dictionary), written out here as the reference: the regular
+// flap must reproduce it to the last bit.
+struct OriginalFlap
+{
+    double theta0, omega, rampDuration;
+    int ramp;    // 0 tanh, 1 cosine, 2 none
+    double hx, hz;
+    OriginalFlap(double H, double lambda, double period, double depth, double hingeX, double hingeZ,
+                 StrokeConvention convention, int rampType, double rampPeriods)
+        : ramp(rampType), hx(hingeX), hz(hingeZ)
+    {
+        if (period > 0) lambda = wavelengthFromPeriod(period, depth, g);
+        else period = periodFromWavelength(lambda, depth, g);
+        omega = 2 * M_PI / period;
+        theta0 = flapAmplitude(H, 2 * M_PI / lambda, depth, hingeZ, convention).theta0;
+        rampDuration = rampPeriods * period;
+    }
+    void rampValue(double t, double& R, double& dR, double& d2R) const
+    {
+        R = 1; dR = 0; d2R = 0;
+        if (ramp == 0)
+        {
+            const double a = 3.0 / rampDuration, th = std::tanh(a * t), s2 = 1 - th * th;
+            R = th; dR = a * s2; d2R = -2 * a * a * th * s2;
+        }
+        else if (ramp == 1 && t < rampDuration)
+        {
+            const double a = M_PI / rampDuration;
+            R = 0.5 * (1 - std::cos(a * t)); dR = 0.5 * a * std::sin(a * t); d2R = 0.5 * a * a * std::cos(a * t);
+        }
+    }
+    BodyMotion::Kinematics kinematics(double x0, double z0, double t) const
+    {
+        double R, dR, d2R;
+        rampValue(t, R, dR, d2R);
+        const double s = std::sin(omega * t), c = std::cos(omega * t);
+        const double theta = theta0 * R * s;
+        const double thetaDot = theta0 * (dR * s + R * omega * c);
+        const double thetaDDot = theta0 * (d2R * s + 2 * dR * omega * c - R * omega * omega * s);
+        const double rx = x0 - hx, rz = z0 - hz;
+        const double ct = std::cos(theta), st = std::sin(theta);
+        const double px = rx * ct + rz * st, pz = -rx * st + rz * ct;
+        return {hx + px, hz + pz, thetaDot * pz, -thetaDot * px,
+                thetaDDot * pz - thetaDot * thetaDot * px, -thetaDDot * px - thetaDot * thetaDot * pz};
+    }
+};
+
+} // namespace
+
+// The original dictionary (waveHeight, waveLength or wavePeriod in the wavemaker) and the
+// same wave as `waveModel { type regular; ... }` both give the original motion, bit for bit.
+TEST(FlapWavemaker, regularMotionIsBitIdenticalToTheOriginal)
+{
+    struct Case { std::string wave, ramp, hinge; double H, lambda, T, hx, hz; StrokeConvention conv; int ramp_; double periods; };
+    const Case cases[] = {
+        {"waveLength 0.25;", "{ type tanh; duration 2; }", "(0 0 0)", 0.025, 0.25, 0, 0, 0, StrokeConvention::linearTheory, 0, 2},
+        {"wavePeriod 0.61;", "{ type cosine; duration 1.5; }", "(0.05 0 0.02)", 0.02, 0, 0.61, 0.05, 0.02, StrokeConvention::paper, 1, 1.5},
+        {"waveLength 0.25;", "{ type none; }", "(0 0 0)", 0.03, 0.25, 0, 0, 0, StrokeConvention::paper, 2, 2},
+    };
+    for (const Case& c : cases)
+    {
+        const ParticleSet P = flapParticles();
+        std::ostringstream H;
+        H << c.H;
+        const std::string common = "type flap;\nbody flap;\nhinge " + c.hinge + ";\nwaterDepth 0.25;\nstrokeConvention " +
+                                   (c.conv == StrokeConvention::paper ? "paper" : "linearTheory") + ";\nramp " + c.ramp + "\n";
+        const Dictionary original = Dictionary::parse(common + "waveHeight " + H.str() + ";\n" + c.wave + "\n",
+                                                      "constant/waveProperties");
+        const Dictionary model = Dictionary::parse(common + "waveModel { type regular; waveHeight " + H.str() + "; " + c.wave + " }\n",
+                                                   "constant/waveProperties");
+        const FlapWavemaker a(P, original, g), b(P, model, g);
+        const OriginalFlap ref(c.H, c.lambda, c.T, 0.25, c.hx, c.hz, c.conv, c.ramp_, c.periods);
+        EXPECT_EQ(a.theta0(), ref.theta0);
+        EXPECT_EQ(a.waveCelerity(), b.waveCelerity());
+        for (int n = 0; n < 500; ++n)
+        {
+            const double t = 0.0123 * n;
+            for (std::size_t i = 0; i < P.size(); i += 29)
+            {
+                const auto r = ref.kinematics(P.x0[i], P.z0[i], t);
+                for (const FlapWavemaker* f : {&a, &b})
+                {
+                    const auto k = f->kinematics(P.x0[i], P.z0[i], t);
+                    ASSERT_EQ(k.x, r.x) << c.wave << " t " << t;
+                    ASSERT_EQ(k.z, r.z) << c.wave << " t " << t;
+                    ASSERT_EQ(k.u, r.u) << c.wave << " t " << t;
+                    ASSERT_EQ(k.w, r.w) << c.wave << " t " << t;
+                    ASSERT_EQ(k.ax, r.ax) << c.wave << " t " << t;
+                    ASSERT_EQ(k.az, r.az) << c.wave << " t " << t;
+                }
+            }
+        }
+    }
+}
+
+// issue 13: waveHeight 1 at lambda = 0.25 m gave a 50 degree flap; it is refused at its
+// line unless allowBreaking says so.
+TEST(FlapWavemaker, breakingWaveIsRefused)
+{
+    const ParticleSet P = flapParticles();
+    const std::string text = "type flap;\nbody flap;\nwaterDepth 0.25;\nwaveHeight 1;\nwaveLength 0.25;\n";
+    try
+    {
+        FlapWavemaker f(P, Dictionary::parse(text, "constant/waveProperties"), g);
+        FAIL() << "a wave four times steeper than Miche's limit was accepted";
+    }
+    catch (const FatalError& e)
+    {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("constant/waveProperties:4"), std::string::npos) << m;
+        EXPECT_NE(m.find("'waveHeight'"), std::string::npos) << m;
+        EXPECT_NE(m.find("Miche"), std::string::npos) << m;
+    }
+    const FlapWavemaker f(P, Dictionary::parse(text + "allowBreaking yes;\n", "constant/waveProperties"), g);
+    EXPECT_GT(deg(f.theta0()), 40);
+}

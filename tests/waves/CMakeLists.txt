@@ -1,3 +1,9 @@
 swf_add_test(testWaves
-  SOURCES testDispersion.C testTransfer.C testStokes.C testWaveLimits.C
+  SOURCES testDispersion.C testTransfer.C testStokes.C testWaveLimits.C testWaveModels.C
   LIBS swfWaves)
+
+# The paddles driven by the wave models (src/boundaries), with FFTW for the spectrum of
+# the paddle motion.
+swf_add_test(testWavemakers
+  SOURCES testWavemakers.C
+  LIBS swfBoundaries PkgConfig::FFTW3)
