@@ -197,6 +197,26 @@ TEST(FocusedWavemaker, pistonLinesAreTheGroupsComponents)
     EXPECT_NEAR(w.waveModel().eta(2.5, 12), 0.03, 1e-13);
 }
 
+// The phase convention of the paddle: the displacement a_n / (H/S) sin(w t - phi_n) makes
+// a_n cos(k x - w t + phi_n), the wave at the paddle leading the displacement by a
+// quarter period. A group focused at the paddle (x_f = 0) therefore has every line at
+// zero displacement and full forward speed at t_f: the paddle passes its rest position
+// at its fastest, forwards, as the crest is there.
+TEST(FocusedWavemaker, groupFocusedAtThePaddlePassesItsRestPositionAtFullSpeed)
+{
+    for (const std::string type : {"piston", "flap"})
+    {
+        const Maker m(type, "waveModel { type focused; spectrum JONSWAP; Tp 1.1; crestAmplitude 0.02; "
+                            "focusPosition 0; focusTime 9; duration 60; components 60; }\nramp { type none; }\n");
+        const auto k = m.motion->kinematics(0.0, d, 9.0);
+        double uMax = 0;
+        for (double t = 0; t < 18; t += 0.001) uMax = std::max(uMax, std::abs(m.motion->kinematics(0.0, d, t).u));
+        EXPECT_NEAR(k.x, 0.0, 1e-12) << type;
+        EXPECT_GT(k.u, 0.0) << type;
+        EXPECT_NEAR(k.u, uMax, 1e-6 * uMax) << type;
+    }
+}
+
 // Piston and flap from a time series: the paddle follows the file (after no ramp), and
 // the flap converts a stroke at the still-water level into its angle.
 TEST(TimeSeriesWavemaker, paddlesFollowTheFile)
