@@ -1,5 +1,7 @@
 #include "stage.H"
 
+#include "dampingZone.H"
+
 namespace swf {
 
 const char* hookName(StageHook hook)
@@ -19,6 +21,8 @@ StageRegistry& stageRegistry()
     // One line per stage type of constant/sphModels.
     static StageRegistry r = [] {
         StageRegistry reg("constant/sphModels type");
+        reg.add("dampingZone", [](const std::string& name, const Dictionary& d, const SphSolver&) -> std::unique_ptr<Stage> {
+            return std::make_unique<DampingZone>(name, DampingZoneParameters::read(d)); }, "relaxes the velocity to zero over a length (Altomare et al. 2017)");
         return reg;
     }();
     return r;

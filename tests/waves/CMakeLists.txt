@@ -7,3 +7,8 @@ swf_add_test(testWaves
 swf_add_test(testWavemakers
   SOURCES testWavemakers.C
   LIBS swfBoundaries PkgConfig::FFTW3)
+
+# The damping zone stage (src/sph/dampingZone.H).
+swf_add_test(testDampingZone
+  SOURCES testDampingZone.C
+  LIBS swfSph)
