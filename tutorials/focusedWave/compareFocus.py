@@ -7,7 +7,9 @@ wrote to CASE/postProcessing/waveModel/targetSpectrum.dat (f, S, amplitude, phas
 eta(x, t) = sum a_n cos(k_n x - w_n t + phi_n), which at the focus (focusPosition,
 focusTime of CASE/constant/waveProperties) is the crest A = sum a_n. Prints, for each
 gauge of CASE/postProcessing/gauges/0/surfaceElevation.dat, the highest crest of the
-record and its time against the prediction's, the time error in units of Tp/20.
+record and its time against the prediction's, the time error in units of Tp/20. The
+record's level during the ramp (the first 2 Tp, before the group) is taken as its still
+water and subtracted: the SPH surface need not stand exactly at waterDepth.
 """
 import os
 import re
@@ -67,12 +69,13 @@ print(f"# compareFocus: {os.path.abspath(case)}")
 print(f"NewWave: A = sum a_n = {a.sum():.4g} m at x_f = {xf:.4g} m, t_f = {tf:.4g} s; "
       f"{len(f)} components, Tp = {Tp:.4g} s (Tp/20 = {Tp / 20:.4g} s)")
 print()
-print("| gauge x [m] | linear crest [m] | at t [s] | SPH crest [m] | at t [s] | crest error [%] | time error [Tp/20] |")
-print("|---|---|---|---|---|---|---|")
+print("| gauge x [m] | still water [m] | linear crest [m] | at t [s] | SPH crest [m] | at t [s] | crest error [%] | time error [Tp/20] |")
+print("|---|---|---|---|---|---|---|---|")
 for j, x in enumerate(xs):
     tt = np.linspace(t[0], t[-1], 20 * len(t))
     lin = np.sum(a[:, None] * np.cos(k[:, None] * x - w[:, None] * tt[None, :] + phi[:, None]), axis=0)
     cl, tl = crest(tt, lin)
-    cs, ts = crest(t, data[:, j + 1])
-    print(f"| {x:.4g}{' (focus)' if abs(x - xf) < 1e-9 else ''} | {cl:.4g} | {tl:.4g} | {cs:.4g} | {ts:.4g} | "
+    level = np.nanmean(data[t < 2 * Tp, j + 1])
+    cs, ts = crest(t, data[:, j + 1] - level)
+    print(f"| {x:.4g}{' (focus)' if abs(x - xf) < 1e-9 else ''} | {level:+.2g} | {cl:.4g} | {tl:.4g} | {cs:.4g} | {ts:.4g} | "
           f"{100 * (cs / cl - 1):+.1f} | {(ts - tl) / (Tp / 20):+.2f} |")
