@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "dampingZone.H"
+#include "stages/dampingZone.H"
 
 using namespace swf;
 
