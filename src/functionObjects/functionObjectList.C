@@ -3,6 +3,7 @@
 #include <functional>
 #include <map>
 
+#include "bodyGap.H"
 #include "surgeFront.H"
 #include "waveBreaking.H"
 #include "waveGauges.H"
@@ -18,6 +19,9 @@ using Factory = std::function<std::unique_ptr<FunctionObject>(const std::string&
 const std::map<std::string, Factory>& registry()
 {
     static const std::map<std::string, Factory> r{
+        {"bodyGap", [](const std::string& n, const Dictionary& d, const RunTime& t, const SphSolver& s) {
+             return std::make_unique<BodyGap>(n, d, t, s);
+         }},
         {"surgeFront", [](const std::string& n, const Dictionary& d, const RunTime& t, const SphSolver& s) {
              return std::make_unique<SurgeFront>(n, d, t, s);
          }},

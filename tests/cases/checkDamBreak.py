@@ -21,9 +21,15 @@
     any written time.
 (c) No blow-up. sphWaveFoam exited with 0 and wrote END_TIME; every position, velocity and
     density is finite; the largest speed is below 2 x the Ritter front speed 2 sqrt(g 2L);
-    fluid mass and particle count are those of the first time written after the start.
+    the fluid ids at every time are those blockParticles wrote, each once.
+(d) Weak compressibility. Every fluid density within rho0 (1 +- 2 (U^2 + g 2L) / c0^2) (5.0 %
+    at c0 = 23.94 m/s), U the Ritter front speed: twice the largest dynamic (U^2/c0^2) and
+    static (g 2L/c0^2) density change that the flow can cause in the Tait equation; the
+    fluid volume sum m/rho within 1 % of the first written time's. A sound speed of a
+    third of the tutorial's breaks both.
 """
 import os
+import re
 import sys
 
 import numpy as np
@@ -80,10 +86,13 @@ for te, ze in ko[ko[:, 0] <= Tmax]:
         errors.append(f"(a) front Z = {zm:.3f} at T = {te} outside [{lo:.3f}, {hi:.3f}]")
 
 # (b) walls and (c) fields, at every written time
-# Masses are set by the solver at its start (rho dx^2): the reference is the first time it wrote.
+# Densities are set by the solver at its start: the volume's reference is the first time it wrote.
 start = read(times[1] if len(times) > 1 else times[0])
-n0, m0 = (start["type"] == 0).sum(), start["mass"][start["type"] == 0].sum()
-vmax, outside = 0.0, 0
+ids0 = np.sort(read(times[0])["id"][read(times[0])["type"] == 0])
+n0, v0 = len(ids0), (start["mass"] / start["rho"])[start["type"] == 0].sum()
+c0 = float(re.search(r"Sound speed c0 = ([0-9.eE+-]+) m/s", open(os.path.join(case, "log.sphWaveFoam")).read()).group(1))
+band = 2 * (ritter ** 2 + g * 2 * L) / c0 ** 2
+vmax, outside, drho = 0.0, 0, 0.0
 for t in times:
     a = read(t)
     f = a["type"] == 0
@@ -98,14 +107,22 @@ for t in times:
         errors.append(f"(b) {int(out.sum())} fluid particles outside the box at time {t} "
                       f"(x in [{x.min():.4f}, {x.max():.4f}], z in [{z.min():.4f}, {z.max():.4f}])")
     vmax = max(vmax, u.max())
-    if t != times[0] and abs(a["mass"][f].sum() - m0) > 1e-12 * m0:
-        errors.append(f"(c) fluid mass changed at time {t}")
-    if f.sum() != n0:
-        errors.append(f"(c) the number of fluid particles changed at time {t}")
+    ids = np.sort(a["id"][f])
+    if ids.shape != ids0.shape or not (ids == ids0).all():
+        errors.append(f"(c) the fluid particles at time {t} are not those of the start ({len(ids)} against {n0}, "
+                      f"{len(ids) - len(np.unique(ids))} ids repeated)")
+    if t != times[0]:
+        drho = max(drho, np.abs(a["rho"][f] / 1000.0 - 1).max())
+        v = (a["mass"][f] / a["rho"][f]).sum()
+        if abs(v / v0 - 1) > 0.01:
+            errors.append(f"(d) the fluid volume changed by {100 * (v / v0 - 1):+.2f} % at time {t}")
 print(f"times checked {len(times)}, fluid particles {n0}, largest speed {vmax:.3f} m/s "
       f"(limit 2 x Ritter = {2 * ritter:.3f})")
 if vmax > 2 * ritter:
     errors.append(f"(c) largest speed {vmax:.3f} m/s above 2 x the Ritter front speed")
+print(f"largest |rho/rho0 - 1| {100 * drho:.2f} % (limit 2 (U^2 + g 2L)/c0^2 = {100 * band:.2f} %, c0 = {c0:g} m/s)")
+if drho > band:
+    errors.append(f"(d) a fluid density departs from rho0 by {100 * drho:.2f} %, beyond {100 * band:.2f} %")
 
 if errors:
     sys.exit("FAIL: " + "; ".join(errors))

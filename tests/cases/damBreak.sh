@@ -4,7 +4,8 @@
 # method, until the front has reached the right wall and run up it (t = 0.3 s, T = 3.5).
 # Asserts (checkDamBreak.py): (a) the surge front within the experiments' band (see there),
 # (b) no fluid particle outside the box at any written time, (c) no blow-up: exit code 0,
-# the end time written, finite fields, speeds below twice the Ritter front speed, mass kept.
+# the end time written, finite fields, speeds below twice the Ritter front speed, particles kept;
+# (d) densities within the weakly compressible band and the volume kept.
 . "$(dirname "$0")/caseFunctions" "$1" "$2" damBreak
 cp -r "$SRC/tutorials/damBreak/"{system,constant} "$WORK/"
 cd "$WORK"
