@@ -22,14 +22,13 @@
 (c) No blow-up. sphWaveFoam exited with 0 and wrote END_TIME; every position, velocity and
     density is finite; the largest speed is below 2 x the Ritter front speed 2 sqrt(g 2L);
     the fluid ids at every time are those blockParticles wrote, each once.
-(d) Weak compressibility. Every fluid density within rho0 (1 +- 2 (U^2 + g 2L) / c0^2) (5.0 %
-    at c0 = 23.94 m/s), U the Ritter front speed: twice the largest dynamic (U^2/c0^2) and
-    static (g 2L/c0^2) density change that the flow can cause in the Tait equation; the
-    fluid volume sum m/rho within 1 % of the first written time's. A sound speed of a
-    third of the tutorial's breaks both.
+(d) Weak compressibility. Every fluid density within 5 % of rho0: twice the largest dynamic
+    (U^2/c0^2) and static (g 2L/c0^2) density change that the flow can cause in the Tait
+    equation with the tutorial's c0 = 10 x 2.394 m/s, U the Ritter front speed; and the fluid
+    volume sum m/rho within 1 % of the first written time's. With a third of that sound
+    speed (a scratch copy) the densities reached 13 % and the volume changed by 1.5 %.
 """
 import os
-import re
 import sys
 
 import numpy as np
@@ -90,8 +89,7 @@ for te, ze in ko[ko[:, 0] <= Tmax]:
 start = read(times[1] if len(times) > 1 else times[0])
 ids0 = np.sort(read(times[0])["id"][read(times[0])["type"] == 0])
 n0, v0 = len(ids0), (start["mass"] / start["rho"])[start["type"] == 0].sum()
-c0 = float(re.search(r"Sound speed c0 = ([0-9.eE+-]+) m/s", open(os.path.join(case, "log.sphWaveFoam")).read()).group(1))
-band = 2 * (ritter ** 2 + g * 2 * L) / c0 ** 2
+band = 2 * (ritter ** 2 + g * 2 * L) / 23.94 ** 2
 vmax, outside, drho = 0.0, 0, 0.0
 for t in times:
     a = read(t)
@@ -120,7 +118,7 @@ print(f"times checked {len(times)}, fluid particles {n0}, largest speed {vmax:.3
       f"(limit 2 x Ritter = {2 * ritter:.3f})")
 if vmax > 2 * ritter:
     errors.append(f"(c) largest speed {vmax:.3f} m/s above 2 x the Ritter front speed")
-print(f"largest |rho/rho0 - 1| {100 * drho:.2f} % (limit 2 (U^2 + g 2L)/c0^2 = {100 * band:.2f} %, c0 = {c0:g} m/s)")
+print(f"largest |rho/rho0 - 1| {100 * drho:.2f} % (limit 2 (U^2 + g 2L)/c0^2 = {100 * band:.2f} %)")
 if drho > band:
     errors.append(f"(d) a fluid density departs from rho0 by {100 * drho:.2f} %, beyond {100 * band:.2f} %")
 

@@ -99,7 +99,20 @@ TEST(bodyGap, theDistanceIsToTheFaceNotToTheNearestBodyParticle)
     // Bands with no fluid are NaN.
     for (int k : {0, 1, 2, 4, 5}) EXPECT_TRUE(std::isnan(g.gap[k])) << "band " << k;
     // The face turned about its foot: its excursion x - x0 grows with height.
-    for (int k = 0; k < 6; ++k) EXPECT_TRUE(std::isfinite(g.excursion[k]));
+    // Band 0 holds the face resting in [level - w, level), not the dry flap above.
+    for (int k = 0; k < 6; ++k)
+    {
+        double sum = 0;
+        int n = 0;
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (P.bodyId[i] == 0 && P.z0[i] < level - k * width && P.z0[i] >= level - (k + 1) * width)
+            {
+                sum += (c - 1) * P.x0[i] + s * P.z0[i];
+                ++n;
+            }
+        ASSERT_EQ(n, 6);
+        EXPECT_NEAR(g.excursion[k], sum / n, 1e-15) << "band " << k;
+    }
     EXPECT_GT(g.excursion[0], g.excursion[5]);
 }
 
