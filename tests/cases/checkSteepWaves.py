@@ -10,8 +10,9 @@ The tank is makeCase's in units of lambda: flat bottom z = 0 to x = 5, beach 1:2
     field is finite at every written time, and the largest speed stays below 0.1 c0
     (Mach 0.1: beyond it the weakly compressible density varies by more than 1 %, the
     premise of the method; a blow-up runs through such speeds, breaking crests, u ~ c =
-    c0/40, do not). Fluid particle count and mass (constant
-    mass) are those of the first time the solver wrote.
+    c0/40, do not). The fluid ids at every time are those blockParticles wrote, each
+    once. Weak compressibility: every fluid density within rho0 (1 +- DENSITY_BAND) and
+    the fluid volume sum m/rho within 0.5 % of the first time the solver wrote (see below).
 (b) Walls: no fluid particle centre below the bottom or the beach line, beyond x = 8, or
     behind the flap's wet face (the flap's angle measured from its own particles at each
     time, their positions against their reference x0, z0). Tolerance zero: a centre past
@@ -57,10 +58,18 @@ if "blew up" in log or not re.search(r"^End: ", log, re.M):
 names = times(case)
 if abs(float(names[-1]) - endTime) > 1e-5 * endTime:
     errors.append(f"(a) the last time written is {names[-1]}, not the end time {endTime:g}")
-# Masses are set by the solver at its start (rho dx^2): the reference is the first time it wrote.
+# Densities are set by the solver at its start: the volume's reference is the first time it wrote.
 start = read(case, names[1] if len(names) > 1 else names[0])
-n0, m0 = int((start["type"] == 0).sum()), start["mass"][start["type"] == 0].sum()
-vmax = 0.0
+first = read(case, names[0])
+ids0 = np.sort(first["id"][first["type"] == 0])
+n0, v0 = len(ids0), (start["mass"] / start["rho"])[start["type"] == 0].sum()
+# The density band: twice the largest static (g d / c0^2) and dynamic (u^2 / c0^2, u up to
+# twice the celerity c in a breaking crest or the run-up) density change of the Tait
+# equation, with the tutorial's c0 = 40 c (a sound speed that is too low breaks it).
+depth, k = entry(f"{case}/constant/waveProperties", "waterDepth"), 2 * math.pi / lam
+celerity = math.sqrt(9.81 / k * math.tanh(k * depth))
+densityBand = 2 * (9.81 * depth + (2 * celerity) ** 2) / (40 * celerity) ** 2
+vmax, drho, dv = 0.0, 0.0, 0.0
 for t in names:
     a = read(case, t)
     f, body = a["type"] == 0, a["type"] == 2
@@ -70,10 +79,13 @@ for t in names:
         errors.append(f"(a) a field is not finite at time {t}")
         continue
     vmax = max(vmax, u.max())
-    if f.sum() != n0:
-        errors.append(f"(a) {f.sum()} fluid particles at time {t}, {n0} at the start")
-    if t != names[0] and abs(a["mass"][f].sum() - m0) > 1e-12 * m0:
-        errors.append(f"(a) fluid mass changed at time {t}")
+    ids = np.sort(a["id"][f])
+    if ids.shape != ids0.shape or not (ids == ids0).all():
+        errors.append(f"(a) the fluid particles at time {t} are not those of the start ({len(ids)} against {n0}, "
+                      f"{len(ids) - len(np.unique(ids))} ids repeated)")
+    if t != names[0]:
+        drho = max(drho, np.abs(a["rho"][f] / 1000.0 - 1).max())
+        dv = max(dv, abs((a["mass"][f] / a["rho"][f]).sum() / v0 - 1))
     # (b) the walls; the flap's angle theta about the hinge from its particles' reference positions
     xb, zb, xb0, zb0 = a["x"][body, 0], a["x"][body, 2], a["x0"][body], a["z0"][body]
     theta = np.median(np.arctan2(xb0 * zb - zb0 * xb, xb0 * xb + zb0 * zb))
@@ -86,6 +98,12 @@ for t in names:
 print(f"times checked {len(names)}, fluid particles {n0}, largest speed {vmax:.3f} m/s (limit 0.1 c0 = {0.1 * c0:.3f})")
 if vmax >= 0.1 * c0:
     errors.append(f"(a) largest speed {vmax:.3f} m/s reaches 0.1 c0")
+print(f"largest |rho/rho0 - 1| {100 * drho:.3f} % (limit {100 * densityBand:.3f} %), "
+      f"largest volume change {100 * dv:.3f} % (limit 0.5 %)")
+if drho > densityBand:
+    errors.append(f"(a) a fluid density departs from rho0 by {100 * drho:.3f} %, beyond {100 * densityBand:.3f} %")
+if dv > 0.005:
+    errors.append(f"(a) the fluid volume sum m/rho changed by {100 * dv:.3f} %")
 
 # (c) the waveBreaking table
 path = f"{case}/postProcessing/breaking/0/waveBreaking.dat"
