@@ -1,7 +1,8 @@
 #!/bin/bash
 # Steep waves, short: the tutorial steepWaves (lambda = 0.5 m, H/lambda = 0.12, waveBreaking
 # on) at its dx = lambda/20 for 4 periods instead of 25. Asserts (checkSteepWaves.py): no
-# blow-up, no fluid particle outside the tank at any written time, and a waveBreaking table
+# blow-up, the fluid particles of the start kept and their densities in the weakly compressible
+# band, no fluid particle outside the tank at any written time, and a waveBreaking table
 # that is complete and agrees with the log. Then the same case with a celerity far below the
 # crests' speed must report breaking (the criterion is not dead code).
 . "$(dirname "$0")/caseFunctions" "$1" "$2" steepWaves
