@@ -16,8 +16,8 @@
 (c) Height: H at the gauge between 0.55 and 1.10 of the target. Why these bounds: the
     default tutorial (lambda/25) gives 0.63 of the target (-37 %, README "Speed against
     error"), and finer resolution brings H closer to it, never above it by more than the
-    Stokes crest-trough asymmetry (a few %); a still flap gives H = 0, the doubled stroke
-    of strokeConvention paper waves above 1.1 of the target (measured: see flapFrequency.sh).
+    Stokes crest-trough asymmetry (a few %); a still flap gives H = 0, and the doubled
+    stroke of strokeConvention paper breaks its waves (0.42 of the target at lambda/15).
 """
 import math
 import re
@@ -47,7 +47,12 @@ omega = math.sqrt(g * k * math.tanh(k * d))
 f, T = omega / (2 * math.pi), 2 * math.pi / omega
 
 table = {}
-for line in open(tablePath).read().splitlines()[1:]:
+try:
+    lines = open(tablePath).read().splitlines()[1:]
+except OSError as e:
+    errors.append(f"(a, c) no waveEnergy table: {e}")
+    lines = []
+for line in lines:
     key, theory, sph, _ = (line.split(",") + ["", "", ""])[:4]
     table[key] = float(sph) if sph else math.nan
 

@@ -4,9 +4,10 @@
 # gauge (x = 2 lambda, in waveEnergy's window) within 1 % of the dispersion relation's, the
 # flap's angle amplitude (fitted to its particles) within 1 % of linear flap theory for the
 # target H, and H at the gauge within 0.55 .. 1.10 of the target.
-# With strokeConvention paper (the doubled stroke) in a scratch copy, (b) failed with theta0 =
-# 3.40 deg against 1.70 and H = 1.17 of the target; with waveHeight 1e-5 (a still flap), (b)
-# and (c) failed (see the report of the change that added them).
+# It fails on a broken wavemaker (scratch copies at lambda/15): the doubled stroke of
+# strokeConvention paper gave theta0 = 3.40 deg against 1.70, H = 0.42 of the target (the
+# wave breaks) and f -6.6 %; a flap with theta0 = 0 in the code gave no wave for waveEnergy
+# and theta0 = 0.
 . "$(dirname "$0")/caseFunctions" "$1" "$2" flapFrequency
 "$SRC/tutorials/flapWaveTank/makeCase" 0.25 -o "$WORK/case" > /dev/null
 cd "$WORK/case"
