@@ -14,10 +14,10 @@ add_test(NAME longRun_waveHeightHistory
                  ${PROJECT_BINARY_DIR}/tests/cases/longRunHistory)
 set_tests_properties(longRun_waveHeightHistory PROPERTIES TIMEOUT 120 LABELS case)
 
-# The wave-accuracy targets (lambda/40, 10 periods, one thread, about 3 minutes): H at lambda
-# within 5 % of the target, H(2 lambda)/H(lambda) >= 0.99. DISABLED until the wave-accuracy
-# work meets them (the code that added it measured H(lambda) 0.85 of the target and a ratio
-# of 0.96); enable it then, with these tolerances. ctest -L waveAccuracy runs it.
+# The wave-accuracy targets (lambda/40, 12 periods, one thread): H at lambda within 5 % of
+# the target, H(2 lambda)/H(lambda) >= 0.99. DISABLED until the wave-accuracy work meets them:
+# the code of 2026-12-16 gave H(lambda) = 0.876 of the target and H(2 lambda)/H(lambda) = 0.958.
+# Enable it then, with these tolerances; ctest -L waveAccuracy lists it.
 add_test(NAME case_waveAccuracy
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/waveAccuracy.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 0.05 0.99)
 set_tests_properties(case_waveAccuracy PROPERTIES TIMEOUT 900 LABELS "case;waveAccuracy" DISABLED TRUE)

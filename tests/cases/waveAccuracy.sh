@@ -1,6 +1,8 @@
 #!/bin/bash
 # Waves that arrive as asked: the flap tank (lambda = 0.25 m, d = lambda, H/lambda = 0.1, the
-# tutorial's geometry and preset) at dx = lambda/40 for 10 periods, on one thread.
+# tutorial's geometry and preset) at dx = lambda/40 for 12 periods, on one thread (12: with
+# waveEnergy's window rules the 2-lambda gauge gets 3 whole periods from 8 T; 10 periods leave
+# it less than 2 whole ones).
 #   waveAccuracy.sh SOURCE_DIR BINARY_DIR [HEIGHT_TOLERANCE [MIN_DECAY_RATIO]]
 # Asserts on waveEnergy's H along the tank (decay.csv, each gauge in its own window: after
 # the ramp, the travel at c_g and 2 periods; before the beach reflection returns):
@@ -9,7 +11,7 @@
 . "$(dirname "$0")/caseFunctions" "$1" "$2" waveAccuracy
 tolerance="${3:-0.05}"; minDecay="${4:-0.99}"
 export OMP_NUM_THREADS=1
-"$SRC/tutorials/flapWaveTank/makeCase" 0.25 -resolution 40 -periods 10 -o "$WORK/case" > /dev/null
+"$SRC/tutorials/flapWaveTank/makeCase" 0.25 -resolution 40 -periods 12 -o "$WORK/case" > /dev/null
 cd "$WORK/case"
 blockParticles > log.blockParticles
 start=$(date +%s)
