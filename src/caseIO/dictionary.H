@@ -21,6 +21,17 @@
 // Look-ups record every keyword the reader asked for (found or defaulted);
 // checkNoUnknownKeys() then reports any keyword the file has that no one asked
 // for, with the nearest asked-for keyword as a suggestion.
+//
+// Hostile input gets a FatalError, never a crash: nesting deeper than 128 levels, an
+// #include chain deeper than 32 files or one that includes itself, an #include of
+// anything but a regular file, files over 64 MB, and substitutions that copy more
+// than about two million values are refused with the file and line (dictionaryParser.H).
+// Look-up is by hash, so reading and looking up n entries takes time linear in n.
+//
+// Sources: dictionaryToken (values), dictionaryLexer, dictionaryParser (entries,
+// sub-dictionaries, lists), dictionaryExpansion (#include, $variables, merging),
+// dictionaryConverter (typed look-up), dictionary.C (look-up, checks, building),
+// dictionaryWriter.
 
 #include <array>
 #include <filesystem>
@@ -29,31 +40,17 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <variant>
 #include <vector>
 
+#include "dictionaryConverter.H"
+#include "dictionaryToken.H"
 #include "error.H"
 
 namespace swf {
 
 class Dictionary;
-
-// A primitive value: number, word, string or list of values.
-struct Token
-{
-    enum class Kind { number, word, string, list };
-    Kind kind = Kind::word;
-    double number = 0;          // Kind::number
-    bool isInteger = false;     // number written without '.', 'e'
-    std::string text;           // Kind::word / string (unquoted), and the original spelling of a number
-    std::vector<Token> list;    // Kind::list
-    int line = 0;
-
-    static Token makeNumber(double v);
-    static Token makeWord(std::string w);
-    static Token makeString(std::string s);
-    static Token makeList(std::vector<Token> items);
-};
 
 // One entry of a dictionary: a value (one or more tokens before ';') or a sub-dictionary.
 struct Entry
@@ -96,8 +93,8 @@ public:
 
     // Typed look-up. Supported T: double, float, int, long, std::size_t, bool
     // (true/false/on/off/yes/no), std::string (a word or a string),
-    // std::vector<double>, std::vector<std::string>, std::array<double,2>, std::array<double,3>,
-    // std::vector<std::array<double,2>>, std::vector<std::array<double,3>>.
+    // std::array<double,2>, std::array<double,3>, and std::vector of any of these
+    // (one DictionaryConverter<T> each, dictionaryConverter.H).
     // A wrong type or a missing keyword is a FatalError naming file, line and keyword.
     template<class T> T get(const std::string& keyword) const;
     template<class T> T getOrDefault(const std::string& keyword, const T& deflt) const;
@@ -154,14 +151,32 @@ private:
     std::string name_;
     int startLine_ = 0;
     const Dictionary* parent_ = nullptr;
+    std::unordered_map<std::string, std::size_t> index_;     // keyword -> position in entries_
     mutable std::set<std::string> asked_;
     std::shared_ptr<Dictionary> header_;                 // FoamFile, kept out of entries_
     // Empty stand-ins handed out by subDictOrEmpty(), so the reference stays valid.
     mutable std::map<std::string, std::shared_ptr<Dictionary>> emptySubDicts_;
-    void reparent();
+    void reparent();    // points the direct sub-dictionaries' parent() here
+    void reindex();
+    // The value entry for get<T>: records the keyword; missing or a sub-dictionary is an error.
+    const Entry& valueEntry(const std::string& keyword, const char* what) const;
+    [[noreturn]] static void conversionError(const std::string& keyword, const Entry& e, const char* what);
 };
 
-// Format a token or value list the OpenFOAM way ("(0 -9.81 0)", "1e-06", "word", "\"str\"").
-std::string toString(const Token& t);
+template<class T> T Dictionary::get(const std::string& keyword) const
+{
+    using Converter = DictionaryConverter<T>;
+    const Entry& e = valueEntry(keyword, Converter::what);
+    T value{};
+    if (!Converter::from(e.tokens, value))
+        conversionError(keyword, e, Converter::what);
+    return value;
+}
+
+template<class T> T Dictionary::getOrDefault(const std::string& keyword, const T& deflt) const
+{
+    asked_.insert(keyword);
+    return findEntry(keyword) ? get<T>(keyword) : deflt;
+}
 
 } // namespace swf
