@@ -1,8 +1,11 @@
 #include "particleIO.H"
 
 #include <bit>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <limits>
+#include <new>
 #include <ostream>
 #include <system_error>
 #include <type_traits>
@@ -142,6 +145,105 @@ double readScalar(const fs::path& file, vtkFieldData* fd, const char* name)
 
 std::string pidSuffix() { return std::to_string(long(::getpid())); }
 
+// VTK's XML reader believes the sizes a file states and allocates them before it finds
+// the data missing: one damaged byte can make it ask for many gigabytes. So the counts of
+// the XML part and the block headers of the appended data are checked against the
+// file's size first. zlib cannot compress more than 1032:1, so no real file states more.
+class StatedSizes
+{
+public:
+    StatedSizes(const fs::path& file, std::uintmax_t size) : file_(file), size_(size), in_(file, std::ios::binary)
+    {
+        if (!in_) fatal("cannot open '" + file.string() + "'");
+        // The XML part: up to the raw appended data, at most 1 MB (ours is a few kB).
+        std::string xml(std::size_t(std::min<std::uintmax_t>(size, 1 << 20)), '\0');
+        in_.read(xml.data(), std::streamsize(xml.size()));
+        xml.resize(std::size_t(in_.gcount()));
+        const std::size_t appended = xml.find("<AppendedData");
+        if (appended != std::string::npos)
+        {
+            const std::size_t underscore = xml.find('_', xml.find('>', appended));
+            dataStart_ = underscore == std::string::npos ? size : underscore + 1;
+            xml.resize(appended);
+        }
+        xml_ = std::move(xml);
+    }
+
+    void check()
+    {
+        const double most = 1100.0 * double(size_) + 4096;   // bytes of data the file could hold
+        for (const char* count : {"NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips",
+                                  "NumberOfPolys", "NumberOfTuples", "NumberOfComponents"})
+            for (const double n : values(count))
+                if (n > most)
+                    damaged(std::string("it states ") + count + "=\"" + std::to_string(std::uintmax_t(n)) + "\"");
+        if (dataStart_ == 0) return;
+        const bool compressed = xml_.find("compressor=") != std::string::npos;
+        const int width = xml_.find("header_type=\"UInt64\"") != std::string::npos ? 8 : 4;
+        swap_ = (xml_.find("byte_order=\"BigEndian\"") != std::string::npos) == (std::endian::native == std::endian::little);
+        for (const double offset : values("offset"))
+        {
+            const double at = double(dataStart_) + offset;
+            if (at > double(size_)) damaged("an array's offset is beyond the end");
+            in_.clear();
+            in_.seekg(std::streamoff(at));
+            if (!compressed)
+            {
+                if (double(header(width)) > double(size_) - at) damaged("an array is longer than the file");
+                continue;
+            }
+            const std::uint64_t blocks = header(width), blockSize = header(width), lastSize = header(width);
+            if (double(blocks) * width > double(size_) - at) damaged("an array states more blocks than the file holds");
+            double stored = 0;
+            for (std::uint64_t b = 0; b < blocks; ++b) stored += double(header(width));
+            if (stored > double(size_) - at) damaged("an array's compressed blocks are longer than the file");
+            const double unpacked = blocks == 0 ? 0 : double(blocks - 1) * double(blockSize) + double(lastSize ? lastSize : blockSize);
+            if (double(blockSize) > most || unpacked > 1100.0 * stored + 4096)
+                damaged("an array states " + std::to_string(std::uintmax_t(unpacked)) + " bytes from "
+                        + std::to_string(std::uintmax_t(stored)) + " compressed ones");
+        }
+    }
+
+private:
+    const fs::path& file_;
+    std::uintmax_t size_;
+    std::ifstream in_;
+    std::string xml_;
+    std::size_t dataStart_ = 0;
+    bool swap_ = false;
+
+    [[noreturn]] void damaged(const std::string& why) const
+    {
+        fatal("cannot read '" + file_.string() + "': the file is damaged or truncated (" + why + ", in a file of "
+              + std::to_string(size_) + " bytes)");
+    }
+
+    // Every value of attribute `name` that reads as a number.
+    std::vector<double> values(const std::string& name) const
+    {
+        std::vector<double> out;
+        const std::string key = " " + name + "=\"";
+        for (std::size_t at = xml_.find(key); at != std::string::npos; at = xml_.find(key, at + 1))
+        {
+            const char* first = xml_.c_str() + at + key.size();
+            char* end = nullptr;
+            const double v = std::strtod(first, &end);
+            if (end != first) out.push_back(v);
+        }
+        return out;
+    }
+
+    std::uint64_t header(int width)
+    {
+        unsigned char b[8] = {};
+        if (!in_.read(reinterpret_cast<char*>(b), width)) damaged("a block header is cut off");
+        std::uint64_t v = 0;
+        for (int k = 0; k < width; ++k)
+            v |= std::uint64_t(b[swap_ ? width - 1 - k : k]) << (8 * k);
+        return v;
+    }
+};
+
 } // namespace
 
 void writeParticlesVtp(const fs::path& file, const ParticleSet& ps, double time)
@@ -244,11 +346,22 @@ ParticleSet readParticlesVtp(const fs::path& file, double* time)
 {
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) fatal("cannot find " + file.string());
+    const std::uintmax_t size = fs::file_size(file, ec);
+    if (ec) fatal("cannot read '" + file.string() + "': " + ec.message());
+    StatedSizes(file, size).check();
 
     vtkNew<vtkXMLPolyDataReader> reader;
     ErrorCatcher errors(reader);
     reader->SetFileName(file.c_str());
-    reader->Update();
+    try
+    {
+        reader->Update();
+    }
+    catch (const std::exception& e)
+    {
+        fatal("cannot read '" + file.string() + "': " + (dynamic_cast<const std::bad_alloc*>(&e)
+                  ? std::string("out of memory (is the file damaged?)") : std::string(e.what())));
+    }
     vtkPolyData* poly = reader->GetOutput();
     if (errors.any() || reader->GetErrorCode() != 0 || !poly)
         fatal("cannot read '" + file.string() + "'" + (errors.any() ? ": " + errors.messages() : std::string()));
