@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <set>
 #include <utility>
 
 #include "dictionaryParser.H"
@@ -43,34 +42,22 @@ int tokenDepth(const Token& t, std::size_t& values)
     return depth + 1;
 }
 
-// The entry at a dotted path below a dictionary: an exact keyword (keywords may contain
-// dots) wins over descending into a sub-dictionary. Each (dictionary, position in the
-// path) is tried once, so keywords with dots cannot make the search exponential.
-class Descent
+// The entry at a dotted path (from `offset` on) below a dictionary: an exact keyword
+// (keywords may contain dots) wins over descending into a sub-dictionary. A dictionary
+// is reached by one sequence of keywords only, so this visits each at most once.
+const Entry* descend(const Dictionary& d, const std::string& path, std::size_t offset)
 {
-public:
-    explicit Descent(const std::string& path) : path_(path) {}
-
-    const Entry* from(const Dictionary& d, std::size_t offset)
+    if (const Entry* e = d.findEntry(path.substr(offset)))
+        return e;
+    for (std::size_t dot = path.find('.', offset); dot != std::string::npos; dot = path.find('.', dot + 1))
     {
-        if (const Entry* e = d.findEntry(path_.substr(offset)))
-            return e;
-        if (!tried_.emplace(&d, offset).second)
-            return nullptr;
-        for (std::size_t dot = path_.find('.', offset); dot != std::string::npos; dot = path_.find('.', dot + 1))
-        {
-            const Entry* head = d.findEntry(path_.substr(offset, dot - offset));
-            if (head && head->isDict())
-                if (const Entry* e = from(*head->dict, dot + 1))
-                    return e;
-        }
-        return nullptr;
+        const Entry* head = d.findEntry(path.substr(offset, dot - offset));
+        if (head && head->isDict())
+            if (const Entry* e = descend(*head->dict, path, dot + 1))
+                return e;
     }
-
-private:
-    const std::string& path_;
-    std::set<std::pair<const Dictionary*, std::size_t>> tried_;
-};
+    return nullptr;
+}
 
 } // namespace
 
@@ -171,8 +158,7 @@ const Entry* DictionaryParser::lookupVariable(const Dictionary& scope, const std
         const Dictionary* top = &scope;
         while (top->parent_)
             top = top->parent_;
-        const std::string path = name.substr(1);
-        return Descent(path).from(*top, 0);
+        return descend(*top, name, 1);
     }
     if (name[0] == '.')
     {
@@ -182,12 +168,10 @@ const Entry* DictionaryParser::lookupVariable(const Dictionary& scope, const std
         const Dictionary* s = &scope;
         for (std::size_t k = 1; k < dots && s; ++k)
             s = s->parent_;
-        const std::string path = name.substr(dots);
-        return s ? Descent(path).from(*s, 0) : nullptr;
+        return s ? descend(*s, name, dots) : nullptr;
     }
-    Descent descent(name);
     for (const Dictionary* s = &scope; s; s = s->parent_)
-        if (const Entry* e = descent.from(*s, 0))
+        if (const Entry* e = descend(*s, name, 0))
             return e;
     return nullptr;
 }

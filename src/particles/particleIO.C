@@ -342,7 +342,9 @@ void writeParticlesVtp(const fs::path& file, const ParticleSet& ps, double time)
     }
 }
 
-ParticleSet readParticlesVtp(const fs::path& file, double* time)
+namespace {
+
+ParticleSet readVtp(const fs::path& file, double* time)
 {
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) fatal("cannot find " + file.string());
@@ -353,15 +355,7 @@ ParticleSet readParticlesVtp(const fs::path& file, double* time)
     vtkNew<vtkXMLPolyDataReader> reader;
     ErrorCatcher errors(reader);
     reader->SetFileName(file.c_str());
-    try
-    {
-        reader->Update();
-    }
-    catch (const std::exception& e)
-    {
-        fatal("cannot read '" + file.string() + "': " + (dynamic_cast<const std::bad_alloc*>(&e)
-                  ? std::string("out of memory (is the file damaged?)") : std::string(e.what())));
-    }
+    reader->Update();
     vtkPolyData* poly = reader->GetOutput();
     if (errors.any() || reader->GetErrorCode() != 0 || !poly)
         fatal("cannot read '" + file.string() + "'" + (errors.any() ? ": " + errors.messages() : std::string()));
@@ -417,6 +411,29 @@ ParticleSet readParticlesVtp(const fs::path& file, double* time)
         for (vtkIdType b = 0; b < names->GetNumberOfValues(); ++b) ps.bodyNames.push_back(names->GetValue(b));
 
     return ps;
+}
+
+} // namespace
+
+ParticleSet readParticlesVtp(const fs::path& file, double* time)
+{
+    // Only FatalError leaves: VTK and the arrays may run out of memory on a damaged file.
+    try
+    {
+        return readVtp(file, time);
+    }
+    catch (const FatalError&)
+    {
+        throw;
+    }
+    catch (const std::bad_alloc&)
+    {
+        fatal("cannot read '" + file.string() + "': out of memory (is the file damaged?)");
+    }
+    catch (const std::exception& e)
+    {
+        fatal("cannot read '" + file.string() + "': " + e.what());
+    }
 }
 
 void writeParticleTime(const fs::path& caseDir, const std::string& timeName, double time,
