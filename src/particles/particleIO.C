@@ -1,6 +1,7 @@
 #include "particleIO.H"
 
 #include <bit>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -145,6 +146,14 @@ double readScalar(const fs::path& file, vtkFieldData* fd, const char* name)
 
 std::string pidSuffix() { return std::to_string(long(::getpid())); }
 
+// A count read from a damaged file may not fit any integer type: spelt from the double.
+std::string countText(double v)
+{
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+}
+
 // VTK's XML reader believes the sizes a file states and allocates them before it finds
 // the data missing: one damaged byte can make it ask for many gigabytes. So the counts of
 // the XML part and the block headers of the appended data are checked against the
@@ -175,8 +184,8 @@ public:
         for (const char* count : {"NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips",
                                   "NumberOfPolys", "NumberOfTuples", "NumberOfComponents"})
             for (const double n : values(count))
-                if (n > most)
-                    damaged(std::string("it states ") + count + "=\"" + std::to_string(std::uintmax_t(n)) + "\"");
+                if (!(n >= 0 && n <= most))
+                    damaged(std::string("it states ") + count + "=\"" + countText(n) + "\"");
         if (dataStart_ == 0) return;
         const bool compressed = xml_.find("compressor=") != std::string::npos;
         const int width = xml_.find("header_type=\"UInt64\"") != std::string::npos ? 8 : 4;
@@ -184,7 +193,7 @@ public:
         for (const double offset : values("offset"))
         {
             const double at = double(dataStart_) + offset;
-            if (at > double(size_)) damaged("an array's offset is beyond the end");
+            if (!(offset >= 0 && at <= double(size_))) damaged("an array's offset is outside the file");
             in_.clear();
             in_.seekg(std::streamoff(at));
             if (!compressed)
@@ -199,8 +208,8 @@ public:
             if (stored > double(size_) - at) damaged("an array's compressed blocks are longer than the file");
             const double unpacked = blocks == 0 ? 0 : double(blocks - 1) * double(blockSize) + double(lastSize ? lastSize : blockSize);
             if (double(blockSize) > most || unpacked > 1100.0 * stored + 4096)
-                damaged("an array states " + std::to_string(std::uintmax_t(unpacked)) + " bytes from "
-                        + std::to_string(std::uintmax_t(stored)) + " compressed ones");
+                damaged("an array states " + countText(unpacked) + " bytes from " + countText(stored)
+                        + " compressed ones");
         }
     }
 
