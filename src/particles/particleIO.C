@@ -1,6 +1,8 @@
 #include "particleIO.H"
 
+#include <algorithm>
 #include <bit>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -180,6 +182,14 @@ public:
 
     void check()
     {
+        // VTK 9.1 dereferences a null array for a type it does not know, so only its own
+        // type names pass; entities (never written here) could spell any name.
+        if (xml_.find('&') != std::string::npos) damaged("the XML part has an entity reference");
+        static const std::vector<std::string> types = {"PolyData", "Int8", "UInt8", "Int16", "UInt16", "Int32",
+                                                       "UInt32", "Int64", "UInt64", "Float32", "Float64", "String"};
+        for (const std::string& type : attributes("type"))
+            if (std::find(types.begin(), types.end(), type) == types.end())
+                damaged("unknown type \"" + type.substr(0, 40) + "\"");
         const double most = 1100.0 * double(size_) + 4096;   // bytes of data the file could hold
         for (const char* count : {"NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips",
                                   "NumberOfPolys", "NumberOfTuples", "NumberOfComponents"})
@@ -227,17 +237,35 @@ private:
               + std::to_string(size_) + " bytes)");
     }
 
+    // Every value of attribute `name` (name = "value" or 'value', after white space).
+    std::vector<std::string> attributes(const std::string& name) const
+    {
+        std::vector<std::string> out;
+        for (std::size_t at = xml_.find(name); at != std::string::npos; at = xml_.find(name, at + 1))
+        {
+            if (at == 0 || !std::isspace(static_cast<unsigned char>(xml_[at - 1]))) continue;
+            std::size_t k = at + name.size();
+            while (k < xml_.size() && std::isspace(static_cast<unsigned char>(xml_[k]))) ++k;
+            if (k >= xml_.size() || xml_[k] != '=') continue;
+            ++k;
+            while (k < xml_.size() && std::isspace(static_cast<unsigned char>(xml_[k]))) ++k;
+            if (k >= xml_.size() || (xml_[k] != '"' && xml_[k] != '\'')) continue;
+            const std::size_t close = xml_.find(xml_[k], k + 1);
+            if (close == std::string::npos) continue;
+            out.push_back(xml_.substr(k + 1, close - k - 1));
+        }
+        return out;
+    }
+
     // Every value of attribute `name` that reads as a number.
     std::vector<double> values(const std::string& name) const
     {
         std::vector<double> out;
-        const std::string key = " " + name + "=\"";
-        for (std::size_t at = xml_.find(key); at != std::string::npos; at = xml_.find(key, at + 1))
+        for (const std::string& text : attributes(name))
         {
-            const char* first = xml_.c_str() + at + key.size();
             char* end = nullptr;
-            const double v = std::strtod(first, &end);
-            if (end != first) out.push_back(v);
+            const double v = std::strtod(text.c_str(), &end);
+            if (end != text.c_str()) out.push_back(v);
         }
         return out;
     }
