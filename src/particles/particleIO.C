@@ -173,8 +173,11 @@ public:
         const std::size_t appended = xml.find("<AppendedData");
         if (appended != std::string::npos)
         {
-            const std::size_t underscore = xml.find('_', xml.find('>', appended));
-            dataStart_ = underscore == std::string::npos ? size : underscore + 1;
+            // As VTK finds it: after the tag's '>' and white space, one character ('_') on.
+            std::size_t k = xml.find('>', appended);
+            if (k != std::string::npos)
+                while (++k < xml.size() && std::isspace(static_cast<unsigned char>(xml[k]))) {}
+            dataStart_ = k >= xml.size() ? std::size_t(size) : k + 1;
             xml.resize(appended);
         }
         xml_ = std::move(xml);
@@ -185,6 +188,8 @@ public:
         // VTK 9.1 dereferences a null array for a type it does not know, so only its own
         // type names pass; entities (never written here) could spell any name.
         if (xml_.find('&') != std::string::npos) damaged("the XML part has an entity reference");
+        // A comment or CDATA section could hide or fake the elements looked at here.
+        if (xml_.find("<!") != std::string::npos) damaged("the XML part has a comment or CDATA section");
         static const std::vector<std::string> types = {"PolyData", "Int8", "UInt8", "Int16", "UInt16", "Int32",
                                                        "UInt32", "Int64", "UInt64", "Float32", "Float64", "String"};
         for (const std::string& type : attributes("type"))

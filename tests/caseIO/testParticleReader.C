@@ -148,3 +148,38 @@ TEST(ParticleReader, ChangedBytesNeverCrash)
     // Most changes hit the compressed data or the XML and are caught.
     EXPECT_GT(fatal, 100);
 }
+
+// Damage that made VTK 9.1 itself crash, found by tests/fuzz/fuzzParticleReader.
+TEST(ParticleReader, DamageThatCrashesVtkIsRefusedFirst)
+{
+    swf::test::TempDir dir;
+    const fs::path good = dir.path() / "good.vtp", bad = dir.path() / "bad.vtp";
+    swf::writeParticlesVtp(good, someParticles(5), 0);
+    const std::string bytes = swf::test::readFile(good);
+    const auto expectRefused = [&](std::string damaged, const std::string& why) {
+        swf::test::writeFile(bad, damaged);
+        try
+        {
+            swf::readParticlesVtp(bad);
+            ADD_FAILURE() << "no exception for " << why;
+        }
+        catch (const FatalError& e)
+        {
+            EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+        }
+    };
+    // A type name VTK does not know: it dereferences a null array (SEGV).
+    std::string type = bytes;
+    type.replace(type.find("type=\"Float64\" Name=\"dx\""), 14, "type=\"Float28\"");
+    expectRefused(type, "unknown type \"Float28\"");
+    // The white space and '_' before the appended data lost: VTK then reads every block
+    // header a byte off, and the sizes it finds there are nonsense (a 2^51-byte vector).
+    std::string shifted = bytes;
+    const std::size_t underscore = shifted.find('_', shifted.find("<AppendedData"));
+    shifted.erase(shifted.find('>', shifted.find("<AppendedData")) + 1, underscore - shifted.find('>', shifted.find("<AppendedData")));
+    expectRefused(shifted, "damaged or truncated");
+    // An entity could spell any type name past the check.
+    std::string entity = bytes;
+    entity.replace(entity.find("type=\"Float64\" Name=\"dx\""), 14, "type=\"Float&#54;4\"");
+    expectRefused(entity, "entity reference");
+}
