@@ -217,6 +217,8 @@ public:
                 continue;
             }
             const std::uint64_t blocks = header(width), blockSize = header(width), lastSize = header(width);
+            // VTK divides by the block size.
+            if (blockSize == 0 || lastSize > blockSize) damaged("an array states a block size of 0 or below its last block's");
             if (double(blocks) * width > double(size_) - at) damaged("an array states more blocks than the file holds");
             double stored = 0;
             for (std::uint64_t b = 0; b < blocks; ++b) stored += double(header(width));

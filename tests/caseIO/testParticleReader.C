@@ -178,6 +178,12 @@ TEST(ParticleReader, DamageThatCrashesVtkIsRefusedFirst)
     const std::size_t underscore = shifted.find('_', shifted.find("<AppendedData"));
     shifted.erase(shifted.find('>', shifted.find("<AppendedData")) + 1, underscore - shifted.find('>', shifted.find("<AppendedData")));
     expectRefused(shifted, "damaged or truncated");
+    // A block size of 0: VTK divides by it (SIGFPE).
+    std::string zero = bytes;
+    const std::size_t data = zero.find('_', zero.find("<AppendedData")) + 1;
+    for (std::size_t k = 8; k < 16; ++k)
+        zero[data + k] = '\0';
+    expectRefused(zero, "block size of 0");
     // An entity could spell any type name past the check.
     std::string entity = bytes;
     entity.replace(entity.find("type=\"Float64\" Name=\"dx\""), 14, "type=\"Float&#54;4\"");
