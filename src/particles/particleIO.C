@@ -199,7 +199,8 @@ public:
         for (const char* count : {"NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips",
                                   "NumberOfPolys", "NumberOfTuples", "NumberOfComponents"})
             for (const double n : values(count))
-                if (!(n >= 0 && n <= most))
+                // Components multiply the tuples VTK allocates: tensors have 9, ours 3 at most.
+                if (!(n >= 0 && n <= (std::string(count) == "NumberOfComponents" ? 64 : most)))
                     damaged(std::string("it states ") + count + "=\"" + countText(n) + "\"");
         if (dataStart_ == 0) return;
         const bool compressed = xml_.find("compressor=") != std::string::npos;
