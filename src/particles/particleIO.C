@@ -195,6 +195,13 @@ public:
         for (const std::string& type : attributes("type"))
             if (std::find(types.begin(), types.end(), type) == types.end())
                 damaged("unknown type \"" + type.substr(0, 40) + "\"");
+        // ... and an array with no type at all (VTK makes no array for it either).
+        for (const std::string element : {"<DataArray", "<Array"})
+            for (std::size_t at = xml_.find(element); at != std::string::npos; at = xml_.find(element, at + 1))
+            {
+                const std::string tag = xml_.substr(at, xml_.find('>', at) - at);
+                if (attributes(tag, "type").size() != 1) damaged("an array has no type or more than one");
+            }
         const double most = 1100.0 * double(size_) + 4096;   // bytes of data the file could hold
         for (const char* count : {"NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips",
                                   "NumberOfPolys", "NumberOfTuples", "NumberOfComponents"})
@@ -245,25 +252,26 @@ private:
               + std::to_string(size_) + " bytes)");
     }
 
-    // Every value of attribute `name` (name = "value" or 'value', after white space).
-    std::vector<std::string> attributes(const std::string& name) const
+    // Every value of attribute `name` in `text` (name = "value" or 'value', after white space).
+    static std::vector<std::string> attributes(const std::string& text, const std::string& name)
     {
         std::vector<std::string> out;
-        for (std::size_t at = xml_.find(name); at != std::string::npos; at = xml_.find(name, at + 1))
+        for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + 1))
         {
-            if (at == 0 || !std::isspace(static_cast<unsigned char>(xml_[at - 1]))) continue;
+            if (at == 0 || !std::isspace(static_cast<unsigned char>(text[at - 1]))) continue;
             std::size_t k = at + name.size();
-            while (k < xml_.size() && std::isspace(static_cast<unsigned char>(xml_[k]))) ++k;
-            if (k >= xml_.size() || xml_[k] != '=') continue;
+            while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+            if (k >= text.size() || text[k] != '=') continue;
             ++k;
-            while (k < xml_.size() && std::isspace(static_cast<unsigned char>(xml_[k]))) ++k;
-            if (k >= xml_.size() || (xml_[k] != '"' && xml_[k] != '\'')) continue;
-            const std::size_t close = xml_.find(xml_[k], k + 1);
+            while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+            if (k >= text.size() || (text[k] != '"' && text[k] != '\'')) continue;
+            const std::size_t close = text.find(text[k], k + 1);
             if (close == std::string::npos) continue;
-            out.push_back(xml_.substr(k + 1, close - k - 1));
+            out.push_back(text.substr(k + 1, close - k - 1));
         }
         return out;
     }
+    std::vector<std::string> attributes(const std::string& name) const { return attributes(xml_, name); }
 
     // Every value of attribute `name` that reads as a number.
     std::vector<double> values(const std::string& name) const

@@ -178,6 +178,10 @@ TEST(ParticleReader, DamageThatCrashesVtkIsRefusedFirst)
     const std::size_t underscore = shifted.find('_', shifted.find("<AppendedData"));
     shifted.erase(shifted.find('>', shifted.find("<AppendedData")) + 1, underscore - shifted.find('>', shifted.find("<AppendedData")));
     expectRefused(shifted, "damaged or truncated");
+    // No type at all: the same null array.
+    std::string untyped = bytes;
+    untyped.replace(untyped.find("type=\"Float64\" Name=\"dx\""), 5, "offs=");
+    expectRefused(untyped, "an array has no type");
     // A block size of 0: VTK divides by it (SIGFPE).
     std::string zero = bytes;
     const std::size_t data = zero.find('_', zero.find("<AppendedData")) + 1;
