@@ -195,6 +195,7 @@ public:
         for (const std::string& type : attributes("type"))
             if (std::find(types.begin(), types.end(), type) == types.end())
                 damaged("unknown type \"" + type.substr(0, 40) + "\"");
+        elements();
         // ... and an array with no type at all (VTK makes no array for it either).
         for (const std::string element : {"<DataArray", "<Array"})
             for (std::size_t at = xml_.find(element); at != std::string::npos; at = xml_.find(element, at + 1))
@@ -250,6 +251,38 @@ private:
     {
         fatal("cannot read '" + file_.string() + "': the file is damaged or truncated (" + why + ", in a file of "
               + std::to_string(size_) + " bytes)");
+    }
+
+    // VTK takes every child of FieldData, PointData, Points, Verts... for an array, and
+    // crashes on one that is not: only the elements of a PolyData file, in their places.
+    void elements() const
+    {
+        static const std::vector<std::string> known = {
+            "VTKFile", "PolyData", "FieldData", "Piece", "PointData", "CellData", "Points", "Verts", "Lines",
+            "Strips", "Polys", "DataArray", "Array", "InformationKey", "Value", "AppendedData"};
+        static const std::vector<std::string> holdArrays = {"FieldData", "PointData", "CellData", "Points",
+                                                            "Verts", "Lines", "Strips", "Polys"};
+        std::vector<std::string> open;
+        for (std::size_t at = xml_.find('<'); at != std::string::npos; at = xml_.find('<', at + 1))
+        {
+            if (at + 1 < xml_.size() && xml_[at + 1] == '?') continue;
+            const bool closing = at + 1 < xml_.size() && xml_[at + 1] == '/';
+            std::size_t end = at + (closing ? 2 : 1);
+            while (end < xml_.size() && std::isalnum(static_cast<unsigned char>(xml_[end]))) ++end;
+            const std::string name = xml_.substr(at + (closing ? 2 : 1), end - at - (closing ? 2 : 1));
+            if (closing)
+            {
+                if (!open.empty() && open.back() == name) open.pop_back();
+                continue;
+            }
+            if (std::find(known.begin(), known.end(), name) == known.end())
+                damaged("unknown element <" + name.substr(0, 40) + ">");
+            if (!open.empty() && std::find(holdArrays.begin(), holdArrays.end(), open.back()) != holdArrays.end()
+                && name != "DataArray" && name != "Array")
+                damaged("<" + name + "> inside <" + open.back() + ">");
+            const std::size_t close = xml_.find('>', end);
+            if (close == std::string::npos || xml_[close - 1] != '/') open.push_back(name);
+        }
     }
 
     // Every value of attribute `name` in `text` (name = "value" or 'value', after white space).

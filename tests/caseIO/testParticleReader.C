@@ -182,6 +182,10 @@ TEST(ParticleReader, DamageThatCrashesVtkIsRefusedFirst)
     std::string untyped = bytes;
     untyped.replace(untyped.find("type=\"Float64\" Name=\"dx\""), 5, "offs=");
     expectRefused(untyped, "an array has no type");
+    // An element that is no array where VTK expects arrays: the same null array.
+    std::string element = bytes;
+    element.replace(element.find("<DataArray type=\"Float64\" Name=\"dx\""), 10, "<DataArtyar");
+    expectRefused(element, "unknown element <DataArtyar>");
     // A block size of 0: VTK divides by it (SIGFPE).
     std::string zero = bytes;
     const std::size_t data = zero.find('_', zero.find("<AppendedData")) + 1;
