@@ -1,8 +1,14 @@
 #include "particleIO.H"
 
+#include <algorithm>
 #include <bit>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <limits>
+#include <new>
 #include <ostream>
 #include <system_error>
 #include <type_traits>
@@ -142,6 +148,188 @@ double readScalar(const fs::path& file, vtkFieldData* fd, const char* name)
 
 std::string pidSuffix() { return std::to_string(long(::getpid())); }
 
+// A count read from a damaged file may not fit any integer type: spelt from the double.
+std::string countText(double v)
+{
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+}
+
+// VTK's XML reader believes the sizes a file states and allocates them before it finds
+// the data missing: one damaged byte can make it ask for many gigabytes. So the counts of
+// the XML part and the block headers of the appended data are checked against the
+// file's size first. zlib cannot compress more than 1032:1, so no real file states more.
+class StatedSizes
+{
+public:
+    StatedSizes(const fs::path& file, std::uintmax_t size) : file_(file), size_(size), in_(file, std::ios::binary)
+    {
+        if (!in_) fatal("cannot open '" + file.string() + "'");
+        // The XML part: up to the raw appended data, at most 1 MB (ours is a few kB).
+        std::string xml(std::size_t(std::min<std::uintmax_t>(size, 1 << 20)), '\0');
+        in_.read(xml.data(), std::streamsize(xml.size()));
+        xml.resize(std::size_t(in_.gcount()));
+        const std::size_t appended = xml.find("<AppendedData");
+        if (appended != std::string::npos)
+        {
+            // As VTK finds it: after the tag's '>' and white space, one character ('_') on.
+            std::size_t k = xml.find('>', appended);
+            if (k != std::string::npos)
+                while (++k < xml.size() && std::isspace(static_cast<unsigned char>(xml[k]))) {}
+            dataStart_ = k >= xml.size() ? std::size_t(size) : k + 1;
+            xml.resize(appended);
+        }
+        xml_ = std::move(xml);
+    }
+
+    void check()
+    {
+        // VTK 9.1 dereferences a null array for a type it does not know, so only its own
+        // type names pass; entities (never written here) could spell any name.
+        if (xml_.find('&') != std::string::npos) damaged("the XML part has an entity reference");
+        // A comment or CDATA section could hide or fake the elements looked at here.
+        if (xml_.find("<!") != std::string::npos) damaged("the XML part has a comment or CDATA section");
+        static const std::vector<std::string> types = {"PolyData", "Int8", "UInt8", "Int16", "UInt16", "Int32",
+                                                       "UInt32", "Int64", "UInt64", "Float32", "Float64", "String"};
+        for (const std::string& type : attributes("type"))
+            if (std::find(types.begin(), types.end(), type) == types.end())
+                damaged("unknown type \"" + type.substr(0, 40) + "\"");
+        elements();
+        // ... and an array with no type at all (VTK makes no array for it either).
+        for (const std::string element : {"<DataArray", "<Array"})
+            for (std::size_t at = xml_.find(element); at != std::string::npos; at = xml_.find(element, at + 1))
+            {
+                const std::string tag = xml_.substr(at, xml_.find('>', at) - at);
+                if (attributes(tag, "type").size() != 1) damaged("an array has no type or more than one");
+            }
+        const double most = 1100.0 * double(size_) + 4096;   // bytes of data the file could hold
+        for (const char* count : {"NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips",
+                                  "NumberOfPolys", "NumberOfTuples", "NumberOfComponents"})
+            for (const double n : values(count))
+                // Components multiply the tuples VTK allocates: tensors have 9, ours 3 at most.
+                if (!(n >= 0 && n <= (std::string(count) == "NumberOfComponents" ? 64 : most)))
+                    damaged(std::string("it states ") + count + "=\"" + countText(n) + "\"");
+        if (dataStart_ == 0) return;
+        const bool compressed = xml_.find("compressor=") != std::string::npos;
+        const int width = xml_.find("header_type=\"UInt64\"") != std::string::npos ? 8 : 4;
+        swap_ = (xml_.find("byte_order=\"BigEndian\"") != std::string::npos) == (std::endian::native == std::endian::little);
+        for (const double offset : values("offset"))
+        {
+            const double at = double(dataStart_) + offset;
+            if (!(offset >= 0 && at <= double(size_))) damaged("an array's offset is outside the file");
+            in_.clear();
+            in_.seekg(std::streamoff(at));
+            if (!compressed)
+            {
+                if (double(header(width)) > double(size_) - at) damaged("an array is longer than the file");
+                continue;
+            }
+            const std::uint64_t blocks = header(width), blockSize = header(width), lastSize = header(width);
+            // VTK divides by the block size.
+            if (blockSize == 0 || lastSize > blockSize) damaged("an array states a block size of 0 or below its last block's");
+            if (double(blocks) * width > double(size_) - at) damaged("an array states more blocks than the file holds");
+            double stored = 0;
+            for (std::uint64_t b = 0; b < blocks; ++b) stored += double(header(width));
+            if (stored > double(size_) - at) damaged("an array's compressed blocks are longer than the file");
+            const double unpacked = blocks == 0 ? 0 : double(blocks - 1) * double(blockSize) + double(lastSize ? lastSize : blockSize);
+            if (double(blockSize) > most || unpacked > 1100.0 * stored + 4096)
+                damaged("an array states " + countText(unpacked) + " bytes from " + countText(stored)
+                        + " compressed ones");
+        }
+    }
+
+private:
+    const fs::path& file_;
+    std::uintmax_t size_;
+    std::ifstream in_;
+    std::string xml_;
+    std::size_t dataStart_ = 0;
+    bool swap_ = false;
+
+    [[noreturn]] void damaged(const std::string& why) const
+    {
+        fatal("cannot read '" + file_.string() + "': the file is damaged or truncated (" + why + ", in a file of "
+              + std::to_string(size_) + " bytes)");
+    }
+
+    // VTK takes every child of FieldData, PointData, Points, Verts... for an array, and
+    // crashes on one that is not: only the elements of a PolyData file, in their places.
+    void elements() const
+    {
+        static const std::vector<std::string> known = {
+            "VTKFile", "PolyData", "FieldData", "Piece", "PointData", "CellData", "Points", "Verts", "Lines",
+            "Strips", "Polys", "DataArray", "Array", "InformationKey", "Value", "AppendedData"};
+        static const std::vector<std::string> holdArrays = {"FieldData", "PointData", "CellData", "Points",
+                                                            "Verts", "Lines", "Strips", "Polys"};
+        std::vector<std::string> open;
+        for (std::size_t at = xml_.find('<'); at != std::string::npos; at = xml_.find('<', at + 1))
+        {
+            if (at + 1 < xml_.size() && xml_[at + 1] == '?') continue;
+            const bool closing = at + 1 < xml_.size() && xml_[at + 1] == '/';
+            std::size_t end = at + (closing ? 2 : 1);
+            while (end < xml_.size() && std::isalnum(static_cast<unsigned char>(xml_[end]))) ++end;
+            const std::string name = xml_.substr(at + (closing ? 2 : 1), end - at - (closing ? 2 : 1));
+            if (closing)
+            {
+                if (!open.empty() && open.back() == name) open.pop_back();
+                continue;
+            }
+            if (std::find(known.begin(), known.end(), name) == known.end())
+                damaged("unknown element <" + name.substr(0, 40) + ">");
+            if (!open.empty() && std::find(holdArrays.begin(), holdArrays.end(), open.back()) != holdArrays.end()
+                && name != "DataArray" && name != "Array")
+                damaged("<" + name + "> inside <" + open.back() + ">");
+            const std::size_t close = xml_.find('>', end);
+            if (close == std::string::npos || xml_[close - 1] != '/') open.push_back(name);
+        }
+    }
+
+    // Every value of attribute `name` in `text` (name = "value" or 'value', after white space).
+    static std::vector<std::string> attributes(const std::string& text, const std::string& name)
+    {
+        std::vector<std::string> out;
+        for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + 1))
+        {
+            if (at == 0 || !std::isspace(static_cast<unsigned char>(text[at - 1]))) continue;
+            std::size_t k = at + name.size();
+            while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+            if (k >= text.size() || text[k] != '=') continue;
+            ++k;
+            while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+            if (k >= text.size() || (text[k] != '"' && text[k] != '\'')) continue;
+            const std::size_t close = text.find(text[k], k + 1);
+            if (close == std::string::npos) continue;
+            out.push_back(text.substr(k + 1, close - k - 1));
+        }
+        return out;
+    }
+    std::vector<std::string> attributes(const std::string& name) const { return attributes(xml_, name); }
+
+    // Every value of attribute `name` that reads as a number.
+    std::vector<double> values(const std::string& name) const
+    {
+        std::vector<double> out;
+        for (const std::string& text : attributes(name))
+        {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (end != text.c_str()) out.push_back(v);
+        }
+        return out;
+    }
+
+    std::uint64_t header(int width)
+    {
+        unsigned char b[8] = {};
+        if (!in_.read(reinterpret_cast<char*>(b), width)) damaged("a block header is cut off");
+        std::uint64_t v = 0;
+        for (int k = 0; k < width; ++k)
+            v |= std::uint64_t(b[swap_ ? width - 1 - k : k]) << (8 * k);
+        return v;
+    }
+};
+
 } // namespace
 
 void writeParticlesVtp(const fs::path& file, const ParticleSet& ps, double time)
@@ -240,10 +428,15 @@ void writeParticlesVtp(const fs::path& file, const ParticleSet& ps, double time)
     }
 }
 
-ParticleSet readParticlesVtp(const fs::path& file, double* time)
+namespace {
+
+ParticleSet readVtp(const fs::path& file, double* time)
 {
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) fatal("cannot find " + file.string());
+    const std::uintmax_t size = fs::file_size(file, ec);
+    if (ec) fatal("cannot read '" + file.string() + "': " + ec.message());
+    StatedSizes(file, size).check();
 
     vtkNew<vtkXMLPolyDataReader> reader;
     ErrorCatcher errors(reader);
@@ -304,6 +497,29 @@ ParticleSet readParticlesVtp(const fs::path& file, double* time)
         for (vtkIdType b = 0; b < names->GetNumberOfValues(); ++b) ps.bodyNames.push_back(names->GetValue(b));
 
     return ps;
+}
+
+} // namespace
+
+ParticleSet readParticlesVtp(const fs::path& file, double* time)
+{
+    // Only FatalError leaves: VTK and the arrays may run out of memory on a damaged file.
+    try
+    {
+        return readVtp(file, time);
+    }
+    catch (const FatalError&)
+    {
+        throw;
+    }
+    catch (const std::bad_alloc&)
+    {
+        fatal("cannot read '" + file.string() + "': out of memory (is the file damaged?)");
+    }
+    catch (const std::exception& e)
+    {
+        fatal("cannot read '" + file.string() + "': " + e.what());
+    }
 }
 
 void writeParticleTime(const fs::path& caseDir, const std::string& timeName, double time,
