@@ -1,12 +1,15 @@
 #include "atomicFile.H"
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include "error.H"
@@ -43,10 +46,61 @@ fs::path parentOrDot(const fs::path& p)
     return p.has_parent_path() ? p.parent_path() : fs::path(".");
 }
 
+// kill(pid, 0) fails with ESRCH only when no such process exists (EPERM: it exists).
+bool processAlive(long pid)
+{
+    if (pid <= 0) return false;
+    return ::kill(pid_t(pid), 0) == 0 || errno != ESRCH;
+}
+
+// "<base>.<kind>.<digits>" -> base and pid; false for any other name.
+bool splitTemporary(const std::string& name, const std::string& kind, std::string& base, long& pid)
+{
+    const std::size_t dot = name.rfind('.');
+    if (dot == std::string::npos || dot + 1 == name.size()) return false;
+    for (std::size_t i = dot + 1; i < name.size(); ++i)
+        if (name[i] < '0' || name[i] > '9') return false;
+    const std::string marker = "." + kind;
+    if (dot < marker.size() + 1 || name.compare(dot - marker.size(), marker.size(), marker) != 0) return false;
+    base = name.substr(0, dot - marker.size());
+    pid = std::strtol(name.c_str() + dot + 1, nullptr, 10);
+    return true;
+}
+
 } // namespace
+
+std::string temporarySuffix() { return ".tmp." + pidSuffix(); }
+
+void removeStaleTemporaries(const fs::path& folder)
+{
+    std::error_code ec;
+    std::vector<fs::path> entries;
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+        entries.push_back(it->path());
+    const long self = long(::getpid());
+    for (const fs::path& p : entries)
+    {
+        const std::string name = p.filename().string();
+        std::string base;
+        long pid = 0;
+        if (splitTemporary(name, "tmp", base, pid))
+        {
+            if (pid != self && !processAlive(pid)) fs::remove_all(p, ec);
+        }
+        else if (splitTemporary(name, "old", base, pid) && pid != self && !processAlive(pid))
+        {
+            const fs::path current = folder / base;
+            if (fs::exists(fs::symlink_status(current, ec)))
+                fs::remove_all(p, ec);
+            else
+                fs::rename(p, current, ec);     // the previous version is the only complete one
+        }
+    }
+}
 
 void writeAtomically(const fs::path& target, const std::function<void(std::ostream&)>& write)
 {
+    removeStaleTemporaries(parentOrDot(target));
     const fs::path tmp = parentOrDot(target) / (target.filename().string() + ".tmp." + pidSuffix());
     auto discard = [&] {
         std::error_code ec;
@@ -112,6 +166,7 @@ void renameFolderAtomically(const fs::path& tmpFolder, const fs::path& target)
     if (!fs::is_directory(tmpFolder, ec))
         fatal("cannot move '" + tmpFolder.string() + "' to '" + target.string() + "': no such folder");
 
+    removeStaleTemporaries(parentOrDot(target));
     syncTree(tmpFolder);
 
     fs::path old;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <string>
 
 namespace swf {
 
@@ -14,5 +15,15 @@ void writeAtomically(const std::filesystem::path& target, const std::function<vo
 
 // Renames a fully written temporary folder into place (replacing an existing `target`).
 void renameFolderAtomically(const std::filesystem::path& tmpFolder, const std::filesystem::path& target);
+
+// What a killed writer left in `folder`: "<name>.tmp.<pid>" (a file or folder being
+// written) is removed, "<name>.old.<pid>" (the previous version of a replaced folder) is
+// removed when <name> exists and renamed back to <name> when it does not (the kill came
+// between the two renames). Only names of processes no longer alive are touched.
+// Best effort: never throws. Both writers above call it on their folder first.
+void removeStaleTemporaries(const std::filesystem::path& folder);
+
+// The suffix of this process's temporaries: ".tmp.<pid>".
+std::string temporarySuffix();
 
 } // namespace swf

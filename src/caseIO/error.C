@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <filesystem>
+#include <new>
 
 namespace swf {
 
@@ -16,6 +18,22 @@ void fatalIn(const std::string& file, int line, const std::string& message)
     if (line > 0)
         where += ':' + std::to_string(line);
     throw FatalError(where.empty() ? message : where + ": " + message);
+}
+
+std::string exceptionMessage(const std::exception& e)
+{
+    std::string m = e.what();
+    if (dynamic_cast<const FatalError*>(&e)) return m;
+    if (dynamic_cast<const std::bad_alloc*>(&e))
+        m = "out of memory (" + m + "): the case needs more memory than the machine can give";
+    else if (dynamic_cast<const std::filesystem::filesystem_error*>(&e))
+        m = "file system: " + m;
+    else
+        m = "unexpected error: " + m;
+    // One line, whatever the library put in its message.
+    for (char& c : m)
+        if (c == '\n' || c == '\r') c = ' ';
+    return m;
 }
 
 namespace {

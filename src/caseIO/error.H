@@ -3,6 +3,7 @@
 // Every message says where (file and line of the dictionary, or the file
 // that is missing) and what to do.
 
+#include <exception>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,6 +19,10 @@ public:
 // Throws a FatalError; the message is prefixed with "file:line: " when a line is known (> 0).
 [[noreturn]] void fatal(const std::string& message);
 [[noreturn]] void fatalIn(const std::string& file, int line, const std::string& message);
+
+// One line for an exception that reached an application's main: FatalError's own
+// message, "out of memory" for std::bad_alloc, and the type's meaning for the others.
+std::string exceptionMessage(const std::exception& e);
 
 // The candidate closest to `word` by edit distance, or "" if none is reasonably close
 // (distance > max(2, word.size()/3)). Used for "did you mean" hints.

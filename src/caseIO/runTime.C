@@ -1,26 +1,71 @@
 #include "runTime.H"
 
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <map>
 
 #include "timeFolders.H"
 
 namespace swf {
 
-RunTime::RunTime(const std::filesystem::path& caseDir, const Dictionary& d) : caseDir_(caseDir)
+namespace {
+
+// OpenFOAM's controlDict keywords that have no meaning here, and what takes their place.
+const std::map<std::string, std::string>& openFoamOnly()
 {
+    static const std::map<std::string, std::string> m{
+        {"deltaT", "the step comes from the stability limit, timeStep { CFL ...; } in system/sphSchemes; "
+                   "bound it with maxDeltaT"},
+        {"adjustTimeStep", "the step always follows the stability limit, timeStep { CFL ...; } in system/sphSchemes"},
+        {"maxCo", "the Courant number is timeStep { CFL ...; } in system/sphSchemes"},
+        {"maxAlphaCo", "the Courant number is timeStep { CFL ...; } in system/sphSchemes"},
+        {"writeFormat", "particles are always written as binary VTK PolyData (.vtp)"},
+        {"writePrecision", "particles are always written as binary VTK PolyData (.vtp), in full precision"},
+        {"writeCompression", "particles are always written zlib-compressed"},
+        {"timeFormat", "time-folder names use the general format with timePrecision digits"},
+        {"runTimeModifiable", "the dictionaries are read once, at the start"},
+        {"purgeWrite", "every written time is kept"},
+        {"graphFormat", "function objects write plain-text tables"},
+        {"libs", "the function objects and models are built in"},
+    };
+    return m;
+}
+
+double nameValue(const std::string& name) { return std::strtod(name.c_str(), nullptr); }
+
+} // namespace
+
+RunTime::RunTime(const std::filesystem::path& caseDir, const Dictionary& d)
+    : caseDir_(caseDir), controlDictFile_(d.fileName())
+{
+    // Foreign keywords first: "deltaT" deserves its own hint rather than "did you mean".
+    for (const std::string& key : d.keys())
+        if (const auto it = openFoamOnly().find(key); it != openFoamOnly().end())
+            d.error(key, "OpenFOAM's " + key + " is not used by sphWaveFoam (" + it->second + "): remove it");
+    // Unknown keywords before missing ones: "writeIntervall" is a typo, not a missing writeInterval.
+    d.checkKeys({"application", "startFrom", "startTime", "stopAt", "endTime", "writeControl", "writeInterval",
+                 "timePrecision", "maxDeltaT", "functions"});
+
     precision_ = d.getOrDefault<int>("timePrecision", 6);
+    precisionLine_ = d.lineOf("timePrecision");
+    if (precision_ < 1 || precision_ > 17)
+        d.error("timePrecision", "must be between 1 and 17 (significant digits of a time-folder name), found " +
+                                     std::to_string(precision_));
+
     const std::string startFrom = d.getWordOrDefault("startFrom", {"startTime", "latestTime"}, "startTime");
+    const double configuredStart = d.getOrDefault<double>("startTime", 0.0);
+    if (!std::isfinite(configuredStart)) d.error("startTime", "must be a finite number");
     if (startFrom == "latestTime")
     {
         const auto times = listTimes(caseDir);
         if (times.empty()) fatal(d.fileName() + ": startFrom latestTime, but the case " + caseDir.string() + " has no time folder");
         startTime_ = times.back().value;
         startTimeName_ = times.back().name;
-        d.found("startTime");
     }
     else
     {
-        startTime_ = d.getOrDefault<double>("startTime", 0.0);
+        startTime_ = configuredStart;
         startTimeName_ = timeName(startTime_);
         bool found = false;
         for (const auto& t : listTimes(caseDir))
@@ -34,18 +79,93 @@ RunTime::RunTime(const std::filesystem::path& caseDir, const Dictionary& d) : ca
                                      " (run blockParticles first, or use startFrom latestTime)");
     }
     d.getWordOrDefault("stopAt", {"endTime"}, "endTime");
+
     endTime_ = d.get<double>("endTime");
+    const double tolStart = 1e-12 * std::max(1.0, std::abs(configuredStart));
+    if (!std::isfinite(endTime_) || endTime_ < configuredStart - tolStart ||
+        (startFrom == "startTime" && endTime_ <= configuredStart + tolStart))
+        d.error("endTime", "must be after startTime " + timeName(configuredStart) + ", found " + toString(Token::makeNumber(endTime_)) +
+                               ": nothing would run");
+
     writeControl_ = d.getWordOrDefault("writeControl", {"adjustableRunTime", "runTime", "timeStep"}, "adjustableRunTime");
     writeInterval_ = d.get<double>("writeInterval");
-    if (!(writeInterval_ > 0)) d.error("writeInterval", "must be positive");
+    if (!(writeInterval_ > 0) || !std::isfinite(writeInterval_))
+        d.error("writeInterval", "must be positive, found " + toString(Token::makeNumber(writeInterval_)));
+    if (writeControl_ == "timeStep" && writeInterval_ != std::floor(writeInterval_))
+        d.error("writeInterval", "with writeControl timeStep it counts steps: give a whole number >= 1, found " +
+                                     toString(Token::makeNumber(writeInterval_)));
     maxDeltaT_ = d.getOrDefault<double>("maxDeltaT", 1e300);
+    if (!(maxDeltaT_ > 0)) d.error("maxDeltaT", "must be positive, found " + toString(Token::makeNumber(maxDeltaT_)));
     d.getOrDefault<std::string>("application", "");
-    d.found("functions");
+
     time_ = startTime_;
+    lastWriteName_ = startTimeName_;
     lastWriteIndex_ = long(std::floor(startTime_ / writeInterval_ + 1e-9));
+
+    if (writeControl_ != "timeStep")
+    {
+        const int p = precisionForWriteTimes();
+        if (p > 17)
+            d.error("writeInterval", toString(Token::makeNumber(writeInterval_)) + " s is too small to name the write times up to endTime " +
+                                         toString(Token::makeNumber(endTime_)) + " s apart, even with 17 digits");
+        if (p > precision_)
+        {
+            const int from = precision_;
+            precision_ = p;
+            warnPrecision(from, endTime_);
+        }
+    }
+
+    if (startFrom == "latestTime" && !running())
+        throw NothingToDo("the latest time " + startTimeName_ + " of " + caseDir.string() +
+                          " is at or after endTime " + timeName(endTime_) + " (" + d.fileName() + ":" +
+                          std::to_string(d.lineOf("endTime")) + "): nothing to do; raise endTime to continue the run");
 }
 
 std::string RunTime::timeName(double t) const { return swf::timeName(t, precision_); }
+
+int RunTime::precisionForWriteTimes() const
+{
+    // Write times: start, k w in (start, end), end. Consecutive names must differ; the
+    // closest pairs lie at the largest times, so a long run checks its first and last
+    // write times only (advance() checks every write as it comes).
+    const double w = writeInterval_;
+    const long kFirst = long(std::floor(startTime_ / w + 1e-9)) + 1;
+    const long kLast = std::max(kFirst - 1, long(std::ceil(endTime_ / w - 1e-9)) - 1);
+    if (!(endTime_ / w < 1e15)) return 18;
+    constexpr long span = 5000;
+    std::vector<std::vector<double>> runs(1, std::vector<double>{startTime_});
+    for (long k = kFirst; k <= kLast; ++k)
+    {
+        if (k == kFirst + span && kLast - k >= span)
+        {
+            k = kLast - span;
+            runs.emplace_back();
+        }
+        runs.back().push_back(double(k) * w);
+    }
+    runs.back().push_back(endTime_);
+
+    for (int p = precision_; p <= 17; ++p)
+    {
+        bool distinct = true;
+        for (const auto& t : runs)
+            for (std::size_t i = 1; i < t.size() && distinct; ++i)
+                distinct = t[i] - t[i - 1] <= 1e-12 * std::max(1.0, std::abs(t[i])) ||
+                           nameValue(swf::timeName(t[i], p)) != nameValue(swf::timeName(t[i - 1], p));
+        if (distinct) return p;
+    }
+    return 18;
+}
+
+void RunTime::warnPrecision(int from, double t) const
+{
+    std::cerr << "Warning: " << controlDictFile_;
+    if (precisionLine_ > 0) std::cerr << ':' << precisionLine_;
+    std::cerr << ": timePrecision " << from << " cannot tell the write times apart (up to t = "
+              << swf::timeName(t, 17) << " s, writeInterval " << swf::timeName(writeInterval_, 17)
+              << " s): using timePrecision " << precision_ << "\n";
+}
 
 double RunTime::nextWriteTime() const
 {
@@ -81,6 +201,22 @@ void RunTime::advance(double dt)
         if (writeControl_ == "adjustableRunTime" && std::abs(time_ - next) < tol) time_ = next;
     }
     if (!running()) writeNow_ = true;
+    if (writeNow_)
+    {
+        writeNow_ = false;
+        requestWrite();
+    }
+}
+
+void RunTime::requestWrite()
+{
+    if (writeNow_) return;
+    writeNow_ = true;
+    // Never two times in one folder: raise the precision (OpenFOAM's Time does the same).
+    const int from = precision_;
+    while (precision_ < 17 && nameValue(timeName()) == nameValue(lastWriteName_)) ++precision_;
+    if (precision_ != from) warnPrecision(from, time_);
+    lastWriteName_ = timeName();
 }
 
 void RunTime::setTime(double t, long index)

@@ -9,6 +9,11 @@
 // each built by type name (functionObjectList.C holds the registry), executed after
 // every time step with read-only access to the solver, and told when the run ends.
 // Output goes to postProcessing/<name>/<startTime>/.
+//
+// Every entry is checked against its meaning and the tank the particles of the start
+// make (TankExtent): a position outside the water, a sampling interval far below the time
+// step or a level outside the tank is an error at the entry's file and line, with the
+// valid range.
 
 #include <filesystem>
 #include <string>
@@ -18,6 +23,29 @@
 #include "sphSolver.H"
 
 namespace swf {
+
+// The tank as the particles at the start give it: the water at rest (fluid x0, z0
+// +- dx/2) and every particle's extent, for the range checks of the entries.
+struct TankExtent
+{
+    double xWaterMin = 0, xWaterMax = 0, zWaterMin = 0, zWaterMax = 0;
+    double zMin = 0, zMax = 0;
+    double dx = 0;
+    bool hasWater = false;
+
+    static TankExtent of(const ParticleSet& particles);
+};
+
+// sampleInterval of a function-object entry [s]: 0 (the default) samples every step; a
+// positive interval must not be below a tenth of the step at the start, `deltaT`
+// (every step would be sampled anyway). Longer than the run: a warning.
+double readSampleInterval(const Dictionary& dict, const RunTime& runTime, double deltaT);
+
+// A height entry that must lie within the tank's particles (zMin .. zMax).
+double readHeight(const Dictionary& dict, const std::string& keyword, double deflt, const TankExtent& tank);
+
+// create_directories with a message naming the folder (a read-only case, a full disk).
+void createOutputDir(const std::filesystem::path& dir, const std::string& functionName);
 
 class FunctionObject
 {

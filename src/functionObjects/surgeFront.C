@@ -35,27 +35,24 @@ double SurgeFront::front(const ParticleSet& P, double bottom, double maxHeight, 
 
 SurgeFront::SurgeFront(const std::string& name, const Dictionary& d, const RunTime& runTime, const SphSolver& solver)
     : FunctionObject(name, runTime),
-      sampleInterval_(d.getOrDefault<double>("sampleInterval", 0.0)),
+      sampleInterval_(readSampleInterval(d, runTime, solver.stableDeltaT())),
       maxHeight_(d.getOrDefault<double>("maxHeight", std::numeric_limits<double>::infinity())),
       minParticles_(d.getOrDefault<int>("minParticles", 3))
 {
+    d.checkKeys({"type", "sampleInterval", "maxHeight", "bottom", "minParticles"});
     const ParticleSet& P = solver.particles();
-    if (d.found("bottom"))
-        bottom_ = d.get<double>("bottom");
-    else
-    {
-        bottom_ = std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < P.size(); ++i)
-            if (P.isFluid(i)) bottom_ = std::min(bottom_, P.z[i]);
-        if (!std::isfinite(bottom_)) fatal("surgeFront " + name + ": the case has no fluid particle");
-        bottom_ -= 0.5 * P.dx;
-    }
-    if (sampleInterval_ < 0) d.error("sampleInterval", "must not be negative");
-    if (!(maxHeight_ > 0)) d.error("maxHeight", "must be positive");
-    if (minParticles_ < 1) d.error("minParticles", "must be at least 1");
-    d.checkKeys({"type"});
+    const TankExtent tank = TankExtent::of(P);
+    if (!tank.hasWater) fatal("surgeFront " + name + ": the case has no fluid particle");
+    // The lowest fluid particle at the start less dx/2: the wall surface under it.
+    bottom_ = readHeight(d, "bottom", tank.zWaterMin, tank);
+    if (!(maxHeight_ > 0))
+        d.error("maxHeight", "must be positive [m above the bottom], found " + std::to_string(maxHeight_));
+    // The lattice points within 2 dx of a point, itself included, are 13: more can never be found.
+    if (minParticles_ < 1 || minParticles_ > 13)
+        d.error("minParticles", "must be between 1 and 13 (the lattice points within 2 dx), found " +
+                                    std::to_string(minParticles_));
 
-    std::filesystem::create_directories(outputDir());
+    createOutputDir(outputDir(), "surgeFront " + name);
     out_.open(outputDir() / "surgeFront.dat");
     if (!out_) fatal("surgeFront " + name + ": cannot write " + (outputDir() / "surgeFront.dat").string());
     out_ << "# Surge front: largest x of a fluid particle within " << maxHeight_ << " m of the bottom z = "

@@ -8,9 +8,12 @@
 //       sampleInterval  0.005;     // [s]; 0 (default) samples every time step
 //       maxHeight       0.073;     // [m] above the bottom; default: no limit (all fluid)
 //       bottom          0;         // [m] z of the floor; default: the lowest fluid
-//                                  //     particle at the start less dx/2 (the wall surface)
-//       minParticles    3;         // default 3: the front's particle and two neighbours
+//                                  //     particle at the start (z0) less dx/2 (the wall surface)
+//       minParticles    3;         // default 3: the front's particle and two neighbours; 1 to 13
 //   }
+//
+// Checked: maxHeight > 0, bottom within the tank, minParticles at most 13 (the lattice
+// points within 2 dx); sampleInterval as functionObject.H.
 //
 // The front is the largest x of a fluid particle i that lies within maxHeight of the
 // bottom (z_i - bottom <= maxHeight) and is not an isolated droplet: at least

@@ -29,34 +29,43 @@ WaveBreaking::Crest WaveBreaking::fastestCrestParticle(const ParticleSet& P, dou
 WaveBreaking::WaveBreaking(const std::string& name, const Dictionary& d, const RunTime& runTime,
                            const SphSolver& solver)
     : FunctionObject(name, runTime),
-      sampleInterval_(d.getOrDefault<double>("sampleInterval", 0.0)),
+      sampleInterval_(readSampleInterval(d, runTime, solver.stableDeltaT())),
       celerity_(d.getOrDefault<double>("celerity", solver.properties().waveCelerity)),
       xMin_(d.getOrDefault<double>("xMin", -inf))
 {
+    d.checkKeys({"type", "sampleInterval", "celerity", "xMin", "xMax", "stillWaterLevel", "crestHeight"});
     const ParticleSet& P = solver.particles();
+    const TankExtent tank = TankExtent::of(P);
+    if (!tank.hasWater) fatal("waveBreaking " + name + ": the case has no fluid particle");
     if (d.found("xMax"))
         xMax_ = d.get<double>("xMax");
     else
     {
         // The end of the flat bottom: the lowest row of fluid particles at the start.
-        double zLow = inf;
-        for (std::size_t i = 0; i < P.size(); ++i)
-            if (P.isFluid(i)) zLow = std::min(zLow, P.z[i]);
-        if (!std::isfinite(zLow)) fatal("waveBreaking " + name + ": the case has no fluid particle");
+        const double zLow = tank.zWaterMin + 0.5 * P.dx;
         xMax_ = -inf;
         for (std::size_t i = 0; i < P.size(); ++i)
-            if (P.isFluid(i) && P.z[i] < zLow + 0.5 * P.dx) xMax_ = std::max(xMax_, P.x[i]);
+            if (P.isFluid(i) && P.z0[i] < zLow + 0.5 * P.dx) xMax_ = std::max(xMax_, P.x0[i]);
     }
-    zMin_ = d.getOrDefault<double>("stillWaterLevel", solver.properties().stillWaterLevel)
-            + d.getOrDefault<double>("crestHeight", 0.0);
-    if (!(celerity_ > 0))
-        d.error("celerity", "the phase speed is not known: constant/waveProperties has no wavemaker; give "
-                            "celerity <c [m/s]>;");
-    if (sampleInterval_ < 0) d.error("sampleInterval", "must not be negative");
+    const double level = readHeight(d, "stillWaterLevel", solver.properties().stillWaterLevel, tank);
+    const double crestHeight = d.getOrDefault<double>("crestHeight", 0.0);
+    zMin_ = level + crestHeight;
+    std::ostringstream range;
+    range << std::setprecision(6) << tank.xWaterMin << " .. " << tank.xWaterMax << " m";
+    if (!(celerity_ > 0) || !std::isfinite(celerity_))
+        d.error("celerity", d.found("celerity") ? "must be a positive phase speed [m/s]"
+                                                : "the phase speed is not known: constant/waveProperties has no "
+                                                  "wavemaker; give celerity <c [m/s]>;");
+    if (d.found("xMin") && !(xMin_ <= tank.xWaterMax))
+        d.error("xMin", "lies beyond the water (x = " + range.str() + " at rest): no particle could be counted");
+    if (d.found("xMax") && !(xMax_ >= tank.xWaterMin))
+        d.error("xMax", "lies before the water (x = " + range.str() + " at rest): no particle could be counted");
     if (!(xMax_ > xMin_)) d.error("xMax", "must be larger than xMin");
-    d.checkKeys({"type"});
+    if (!(crestHeight >= 0) || !(zMin_ < tank.zMax))
+        d.error("crestHeight", "must be at least 0 and keep stillWaterLevel + crestHeight below the top of the tank, "
+                               "z = " + std::to_string(tank.zMax) + " m");
 
-    std::filesystem::create_directories(outputDir());
+    createOutputDir(outputDir(), "waveBreaking " + name);
     out_.open(outputDir() / "waveBreaking.dat");
     if (!out_) fatal("waveBreaking " + name + ": cannot write " + (outputDir() / "waveBreaking.dat").string());
     out_ << "# Kinematic breaking criterion u > c: largest u/c of the fluid particles with " << xMin_

@@ -16,6 +16,10 @@
 //       crestHeight     0;         // [m] above stillWaterLevel (default 0)
 //   }
 //
+// Checked: celerity > 0; xMin and xMax must reach the water at rest, xMin < xMax;
+// stillWaterLevel within the tank, crestHeight >= 0 and below the tank's top;
+// sampleInterval as functionObject.H.
+//
 // At each sample: the largest u/c over the fluid particles near a crest, i.e. with
 // xMin <= x <= xMax and z > stillWaterLevel + crestHeight (u the horizontal velocity,
 // +x away from the wavemaker). xMax keeps the run-up on the beach out of the count.

@@ -2,20 +2,47 @@
 
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 namespace swf {
 
-std::vector<double> WaveGauges::readPositions(const Dictionary& d)
+std::string WaveGauges::outsideWater(double x, std::size_t index, const TankExtent& tank)
+{
+    if (tank.hasWater && x >= tank.xWaterMin && x <= tank.xWaterMax) return "";
+    std::ostringstream os;
+    os.precision(6);
+    os << "gauge " << index << " at x = " << x << " m does not stand over the water";
+    if (tank.hasWater)
+        os << "; valid: " << tank.xWaterMin << " <= x <= " << tank.xWaterMax << " m (the water at rest)";
+    return os.str();
+}
+
+std::vector<double> WaveGauges::readPositions(const Dictionary& d, const TankExtent* tank)
 {
     std::vector<double> x = d.getOrDefault<std::vector<double>>("x", {});
+    for (std::size_t g = 0; g < x.size(); ++g)
+    {
+        if (!std::isfinite(x[g])) d.error("x", "gauge " + std::to_string(g) + " is not a finite position");
+        if (tank)
+            if (const std::string why = outsideWater(x[g], g, *tank); !why.empty()) d.error("x", why);
+    }
     if (d.found("line"))
     {
         const Dictionary& line = d.subDict("line");
+        line.checkKeys({"start", "end", "nPoints"});
         const double a = line.get<double>("start"), b = line.get<double>("end");
         const int n = line.get<int>("nPoints");
-        if (n < 1) line.error("nPoints", "must be at least 1");
+        if (n < 1 || n > 10000) line.error("nPoints", "must be between 1 and 10000, found " + std::to_string(n));
+        if (n > 1 && !(a != b)) line.error("end", "must differ from start when nPoints > 1 (the gauges would coincide)");
+        for (const char* key : {"start", "end"})
+        {
+            const double v = line.get<double>(key);
+            if (!std::isfinite(v)) line.error(key, "must be a finite position");
+            if (tank)
+                if (const std::string why = outsideWater(v, x.size() + (key[0] == 'e' ? n - 1 : 0), *tank); !why.empty())
+                    line.error(key, why);
+        }
         for (int k = 0; k < n; ++k) x.push_back(n == 1 ? a : a + (b - a) * k / (n - 1));
-        line.checkNoUnknownKeys();
     }
     if (x.empty()) d.error("x", "no gauge: give x (x0 x1 ...) or line { start; end; nPoints; }");
     return x;
@@ -33,13 +60,15 @@ void WaveGauges::writeHeader(std::ostream& os, const std::vector<double>& x, dou
 
 WaveGauges::WaveGauges(const std::string& name, const Dictionary& d, const RunTime& runTime, const SphSolver& solver)
     : FunctionObject(name, runTime),
-      x_(readPositions(d)),
-      sampleInterval_(d.getOrDefault<double>("sampleInterval", 0.0)),
       elevation_(makeKernel(solver.schemes(), solver.h()), solver.particles().dx,
-                 d.getOrDefault<double>("stillWaterLevel", solver.properties().stillWaterLevel))
+                 readHeight(d, "stillWaterLevel", solver.properties().stillWaterLevel,
+                            TankExtent::of(solver.particles())))
 {
-    d.checkKeys({"type"});
-    std::filesystem::create_directories(outputDir());
+    d.checkKeys({"type", "x", "line", "sampleInterval", "stillWaterLevel"});
+    const TankExtent tank = TankExtent::of(solver.particles());
+    x_ = readPositions(d, &tank);
+    sampleInterval_ = readSampleInterval(d, runTime, solver.stableDeltaT());
+    createOutputDir(outputDir(), "waveGauges " + name);
     out_.open(outputDir() / "surfaceElevation.dat");
     if (!out_) fatal("waveGauges " + name + ": cannot write " + (outputDir() / "surfaceElevation.dat").string());
     writeHeader(out_, x_, elevation_.stillWaterLevel());

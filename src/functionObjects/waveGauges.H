@@ -5,10 +5,13 @@
 //   {
 //       type            waveGauges;
 //       x               (0.5 1.0);          // gauge positions [m]  -- and/or --
-//       line            { start 0.25; end 1.25; nPoints 5; }
-//       sampleInterval  0.005;             // [s]; 0 samples every time step
+//       line            { start 0.25; end 1.25; nPoints 5; }     // nPoints 1 to 10000
+//       sampleInterval  0.005;             // [s]; 0 (default) samples every time step
 //       stillWaterLevel 0.25;              // [m]; default: waterDepth of constant/waveProperties
 //   }
+//
+// Every gauge must stand over the water at rest (the fluid's x extent at the start);
+// stillWaterLevel must lie within the tank; sampleInterval as functionObject.H.
 //
 // Writes postProcessing/<name>/<startTime>/surfaceElevation.dat: a header naming each
 // gauge, then "time eta_0 eta_1 ..." (eta = z* - stillWaterLevel, see surfaceElevation.H;
@@ -29,8 +32,11 @@ public:
     void execute(const SphSolver& solver, const RunTime& runTime) override;
     const std::vector<double>& positions() const { return x_; }
 
-    // Gauge positions from a dictionary with `x (...)` and/or `line { start; end; nPoints; }`.
-    static std::vector<double> readPositions(const Dictionary& dict);
+    // Gauge positions from a dictionary with `x (...)` and/or `line { start; end; nPoints; }`;
+    // with a tank, each must stand over its water (an error at the entry otherwise).
+    static std::vector<double> readPositions(const Dictionary& dict, const TankExtent* tank = nullptr);
+    // The error for a gauge outside the water ("" when x is inside), for messages.
+    static std::string outsideWater(double x, std::size_t index, const TankExtent& tank);
     // The table's header, shared with probeWaves.
     static void writeHeader(std::ostream& os, const std::vector<double>& x, double stillWaterLevel);
 

@@ -1,46 +1,117 @@
 #include "sphCase.H"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
 
 #include "particleIO.H"
 #include "wavemakers.H"
 
 namespace swf {
 
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string number(double v)
+{
+    std::ostringstream os;
+    os.precision(6);
+    os << v;
+    return os.str();
+}
+
+// The solver writes time folders, the .pvd and postProcessing/ into the case: say so
+// before the run rather than fail at the first write.
+void checkWritable(const fs::path& caseDir)
+{
+    for (const fs::path& p : {caseDir, caseDir / "postProcessing"})
+    {
+        std::error_code ec;
+        if (p != caseDir && !fs::exists(p, ec)) continue;
+        if (::access(p.c_str(), W_OK) != 0)
+            fatal("cannot write in '" + p.string() + "' (" + std::strerror(errno) +
+                  "): the solver writes its time folders, the .pvd and postProcessing/ in the case; "
+                  "run it as a user who may write there, or on a copy of the case");
+    }
+}
+
+// constant/g: dimensions [0 1 -2 0 0 0 0] (optional) and value (gx 0 gz), gz < 0.
+void readGravity(const Dictionary& g, PhysicalProperties& properties)
+{
+    g.checkKeys({"dimensions", "value"});
+    if (const Entry* e = g.findEntry("dimensions"))
+    {
+        const std::vector<double> expected{0, 1, -2, 0, 0, 0, 0};
+        bool ok = e->tokens.size() == expected.size() + 2 && e->tokens.front().text == "[" &&
+                  e->tokens.back().text == "]";
+        for (std::size_t k = 0; ok && k < expected.size(); ++k)
+            ok = e->tokens[k + 1].kind == Token::Kind::number && e->tokens[k + 1].number == expected[k];
+        if (!ok) g.error("dimensions", "must be [0 1 -2 0 0 0 0] (an acceleration, m/s^2)");
+    }
+    const auto gv = g.get<std::array<double, 3>>("value");
+    const std::string found = " found (" + number(gv[0]) + " " + number(gv[1]) + " " + number(gv[2]) + ")";
+    if (gv[1] != 0) g.error("value", "the tank is 2-D in the x-z plane: gravity's y component must be 0;" + found);
+    if (!(gv[2] < 0) || !std::isfinite(gv[0]) || !std::isfinite(gv[2]))
+        g.error("value", "gravity must point down the z axis (z component < 0, e.g. value (0 0 -9.81);): "
+                         "the still-water level and the hydrostatic start are heights in z;" + found);
+    properties.gx = gv[0];
+    properties.gz = gv[2];
+}
+
+// The still-water level the fluid particles fill: the top of the highest lattice row
+// (z0, the position blockParticles gave it, + dx/2); NaN without fluid.
+double filledLevel(const ParticleSet& P)
+{
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.isFluid(i)) top = std::max(top, P.z0[i]);
+    return std::isfinite(top) ? top + 0.5 * P.dx : std::numeric_limits<double>::quiet_NaN();
+}
+
+} // namespace
+
 SphCase::SphCase(const std::filesystem::path& dir) : caseDir(dir)
 {
     controlDict = Dictionary::readRequired(caseDir / "system" / "controlDict", "the run control");
-    runTime = std::make_unique<RunTime>(caseDir, controlDict);
+    runTime = std::make_unique<RunTime>(caseDir, controlDict);    // throws NothingToDo at endTime
+    checkWritable(caseDir);
 
     const Dictionary transport = Dictionary::readRequired(caseDir / "constant" / "transportProperties", "rho0 and nu");
+    transport.checkKeys({"rho0", "nu"});     // before reading: a typo is not a missing keyword
     properties.rho0 = transport.get<double>("rho0");
     properties.nu = transport.get<double>("nu");
-    if (!(properties.rho0 > 0)) transport.error("rho0", "must be positive");
-    if (!(properties.nu >= 0)) transport.error("nu", "must not be negative");
-    transport.checkNoUnknownKeys();
+    if (!(properties.rho0 > 0) || !std::isfinite(properties.rho0))
+        transport.error("rho0", "must be positive [kg/m^3] (water: 1000), found " + number(properties.rho0));
+    if (!(properties.nu >= 0) || !std::isfinite(properties.nu))
+        transport.error("nu", "must not be negative [m^2/s] (water: 1e-06), found " + number(properties.nu));
 
-    const Dictionary g = Dictionary::readRequired(caseDir / "constant" / "g", "gravity");
-    const auto gv = g.get<std::array<double, 3>>("value");
-    properties.gx = gv[0];
-    properties.gz = gv[2];
-    if (gv[1] != 0) g.error("value", "the tank is 2-D in the x-z plane: gravity's y component must be 0");
-    g.checkKeys({"dimensions"});
+    readGravity(Dictionary::readRequired(caseDir / "constant" / "g", "gravity"), properties);
 
     schemes = SphSchemes::read(Dictionary::readRequired(caseDir / "system" / "sphSchemes", "the method's choices"));
 
     const auto wavePath = caseDir / "constant" / "waveProperties";
-    if (std::filesystem::exists(wavePath)) waveProperties_ = std::make_unique<Dictionary>(Dictionary::read(wavePath));
+    std::error_code ec;
+    if (fs::exists(wavePath, ec)) waveProperties_ = std::make_unique<Dictionary>(Dictionary::read(wavePath));
 
     double t = 0;
     particles = readParticleTime(caseDir, runTime->startTimeName(), &t);
     schemes.chooseFor(particles.size());
     const auto timeFile = caseDir / runTime->startTimeName() / "uniform" / "time";
-    if (std::filesystem::exists(timeFile))
+    if (fs::exists(timeFile, ec))
     {
         const Dictionary td = Dictionary::read(timeFile);
         restart = true;
         startIndex = td.get<long>("index");
-        runTime->setTime(td.get<double>("value"), startIndex);
+        const double value = td.get<double>("value");
+        if (startIndex < 0) td.error("index", "must not be negative, found " + std::to_string(startIndex));
+        if (!std::isfinite(value)) td.error("value", "must be a finite time");
+        td.checkKeys({"name"});
+        runTime->setTime(value, startIndex);
     }
     else
         runTime->setTime(runTime->startTime(), 0);
@@ -57,6 +128,16 @@ std::unique_ptr<SphSolver> SphCase::makeSolver()
         properties.waveCelerity = bodies.back()->waveCelerity();
         properties.stillWaterLevel = wm.get<double>("waterDepth");
         waveProperties_->checkNoUnknownKeys();
+
+        // The wave theory, the hydrostatic start and the gauges all take waterDepth as the
+        // still-water level: it must be the level the particles fill.
+        const double level = filledLevel(particles), dx = particles.dx;
+        if (std::isfinite(level) && !(std::abs(properties.stillWaterLevel - level) <= 0.1 * dx))
+            wm.error("waterDepth", number(properties.stillWaterLevel) + " m, but the fluid particles of " +
+                                       (caseDir / runTime->startTimeName() / "particles.vtp").string() +
+                                       " fill the tank to z = " + number(level) + " m (dx = " + number(dx) +
+                                       " m; they must agree to dx/10): set waterDepth " + number(level) +
+                                       ", or change the fluid in system/blockParticlesDict and rerun blockParticles");
     }
     if (!particles.bodyNames.empty() && bodies.size() < particles.bodyNames.size())
         for (const auto& name : particles.bodyNames)

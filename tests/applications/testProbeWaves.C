@@ -159,7 +159,7 @@ TEST(ProbeWaves, aGaugeWithoutWaterIsAnError)
     const fs::path dir = particleCase("probeDry", P, 0.2);
     const RunResult r = runApp("probeWaves", "-case '" + dir.string() + "' -x '0.2 0.9'", dir);
     EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.err.find("gauge 1 at x = 0.9 m has no fluid under it at time 0.5"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("gauge 1 at x = 0.9 m does not stand over the water; valid: 0 <= x <= 0.5 m"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir / "postProcessing" / "probeWaves"));
 }
 

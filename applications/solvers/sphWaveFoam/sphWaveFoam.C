@@ -78,9 +78,14 @@ int main(int argc, char** argv)
         log.finish();
         return 0;
     }
-    catch (const FatalError& e)
+    catch (const NothingToDo& e)
     {
-        std::cerr << "\n--> sphWaveFoam: " << e.what() << "\n";
+        std::cout << "\nsphWaveFoam: " << e.what() << "\nEnd\n";
+        return 0;
+    }
+    catch (const std::exception& e)     // FatalError, and whatever else escapes: one line, never an abort
+    {
+        std::cerr << "\n--> sphWaveFoam: " << exceptionMessage(e) << "\n";
         return 1;
     }
 }

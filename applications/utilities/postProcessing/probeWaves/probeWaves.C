@@ -38,6 +38,7 @@
 #include "sphSchemes.H"
 #include "surfaceElevation.H"
 #include "timeFolders.H"
+#include "functionObject.H"
 #include "waveGauges.H"
 
 using namespace swf;
@@ -91,12 +92,14 @@ const Dictionary* firstWaveGauges(const Dictionary& controlDict, std::string& na
     return nullptr;
 }
 
-GaugeSetup readGauges(const ArgList& args, const fs::path& caseDir)
+GaugeSetup readGauges(const ArgList& args, const fs::path& caseDir, const TankExtent& tank)
 {
     GaugeSetup g;
     if (args.found("x"))
     {
         g.x = parseNumberList(args.get<std::string>("x"), "-x");
+        for (std::size_t k = 0; k < g.x.size(); ++k)
+            if (const std::string why = WaveGauges::outsideWater(g.x[k], k, tank); !why.empty()) fatal("-x: " + why);
         g.source = "-x on the command line";
         return g;
     }
@@ -113,9 +116,9 @@ GaugeSetup readGauges(const ArgList& args, const fs::path& caseDir)
     if (!dictFile.empty())
     {
         const Dictionary d = Dictionary::read(dictFile);
-        g.x = WaveGauges::readPositions(d);
-        if (d.found("stillWaterLevel")) g.stillWaterLevel = d.get<double>("stillWaterLevel");
         d.checkKeys({"x", "line", "stillWaterLevel"});
+        g.x = WaveGauges::readPositions(d, &tank);
+        if (d.found("stillWaterLevel")) g.stillWaterLevel = readHeight(d, "stillWaterLevel", 0, tank);
         g.source = dictFile.string();
         return g;
     }
@@ -130,8 +133,9 @@ GaugeSetup readGauges(const ArgList& args, const fs::path& caseDir)
     if (!d)
         fatal("no gauges: " + controlFile.string() + " has no waveGauges function object; give -x \"x0 x1 ...\", "
               "-dict FILE or system/probeWavesDict");
-    g.x = WaveGauges::readPositions(*d);
-    if (d->found("stillWaterLevel")) g.stillWaterLevel = d->get<double>("stillWaterLevel");
+    d->checkKeys({"type", "x", "line", "sampleInterval", "stillWaterLevel"});
+    g.x = WaveGauges::readPositions(*d, &tank);
+    if (d->found("stillWaterLevel")) g.stillWaterLevel = readHeight(*d, "stillWaterLevel", 0, tank);
     g.source = controlFile.string() + " functions." + name;
     return g;
 }
@@ -174,28 +178,38 @@ int main(int argc, char** argv)
         args.printBanner(log);
         const fs::path caseDir = args.caseDir();
 
-        GaugeSetup gauges = readGauges(args, caseDir);
+        // Time folders that hold particles.
+        std::vector<TimeFolder> times;
+        for (const TimeFolder& t : args.timeSelection().select(listTimes(caseDir)))
+        {
+            std::error_code ec;
+            if (fs::exists(caseDir / t.name / "particles.vtp", ec)) times.push_back(t);
+            else log << "Skipping time " << t.name << ": no particles.vtp\n";
+        }
+        if (times.empty()) fatal("no time folder with particles.vtp selected in " + caseDir.string());
+
+        // The gauges are checked against the water at rest (x0, z0 of the first time).
+        const TankExtent tank = TankExtent::of(readParticleTime(caseDir, times.front().name));
+        GaugeSetup gauges = readGauges(args, caseDir, tank);
         double swl = gauges.stillWaterLevel;
         std::string swlSource = "the gauge dictionary";
         if (args.found("stillWaterLevel"))
         {
             swl = args.get<double>("stillWaterLevel");
             swlSource = "-stillWaterLevel";
+            if (!(swl >= tank.zMin && swl <= tank.zMax))
+            {
+                std::ostringstream m;
+                m << "-stillWaterLevel " << swl << " m lies outside the tank; valid: " << tank.zMin << " .. "
+                  << tank.zMax << " m (the particles' extent)";
+                fatal(m.str());
+            }
         }
         else if (!std::isfinite(swl))
         {
             swl = waterDepthFromWaveProperties(caseDir);
             swlSource = "constant/waveProperties wavemaker.waterDepth";
         }
-
-        // Time folders that hold particles.
-        std::vector<TimeFolder> times;
-        for (const TimeFolder& t : args.timeSelection().select(listTimes(caseDir)))
-        {
-            if (fs::exists(caseDir / t.name / "particles.vtp")) times.push_back(t);
-            else log << "Skipping time " << t.name << ": no particles.vtp\n";
-        }
-        if (times.empty()) fatal("no time folder with particles.vtp selected in " + caseDir.string());
 
         const fs::path schemesFile = caseDir / "system" / "sphSchemes";
         if (!fs::exists(schemesFile)) fatal("cannot find " + schemesFile.string() + " (the kernel and h/dx)");
@@ -288,14 +302,9 @@ int main(int argc, char** argv)
         log << "End\n";
         return 0;
     }
-    catch (const FatalError& e)
-    {
-        std::cerr << "\n--> probeWaves: " << e.what() << "\n";
-        return 1;
-    }
     catch (const std::exception& e)
     {
-        std::cerr << "\n--> probeWaves: " << e.what() << "\n";
+        std::cerr << "\n--> probeWaves: " << exceptionMessage(e) << "\n";
         return 1;
     }
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace swf::blockParticles {
 
@@ -44,6 +45,22 @@ std::vector<Point> readPoints(const Dictionary& d, const std::string& key, doubl
 }
 
 // Even-odd rule.
+double polygonArea(const std::vector<Point>& poly)
+{
+    double a = 0;
+    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+        a += poly[j][0] * poly[i][1] - poly[i][0] * poly[j][1];
+    return 0.5 * std::abs(a);
+}
+
+double polylineLength(const std::vector<Point>& pts, bool closed)
+{
+    double l = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i) l += std::hypot(pts[i][0] - pts[i - 1][0], pts[i][1] - pts[i - 1][1]);
+    if (closed && pts.size() > 1) l += std::hypot(pts.front()[0] - pts.back()[0], pts.front()[1] - pts.back()[1]);
+    return l;
+}
+
 bool insidePolygon(const std::vector<Point>& poly, double x, double z)
 {
     bool inside = false;
@@ -94,19 +111,25 @@ double distanceToSegment(const Segment& s, const Point& p)
     return std::hypot(ex, ez);
 }
 
-// Boundary particles in `layers` rows on one side of a polyline.
-void layersAlongOutline(std::vector<Point> outline, int layers, bool rightSide, bool extendStart,
-                        bool extendEnd, double dx, std::vector<Point>& out)
+// The wall surface of a boundary region at spacing dx: its outline, prolonged by the
+// band at the ends it extends.
+std::vector<Point> surfaceOutline(const Region& r, double dx)
 {
-    const double band = layers * dx;
+    std::vector<Point> outline = r.outline;
+    const double band = r.layers * dx;
     auto extend = [&](Point& end, const Point& towards) {
         const double lx = end[0] - towards[0], lz = end[1] - towards[1];
         const double l = std::hypot(lx, lz);
-        end = {end[0] + band * lx / l, end[1] + band * lz / l};
+        if (l > 0) end = {end[0] + band * lx / l, end[1] + band * lz / l};
     };
-    if (extendStart) extend(outline.front(), outline[1]);
-    if (extendEnd) extend(outline.back(), outline[outline.size() - 2]);
+    if (r.extendStart) extend(outline.front(), outline[1]);
+    if (r.extendEnd) extend(outline.back(), outline[outline.size() - 2]);
+    return outline;
+}
 
+// Its segments, each with the unit normal towards the wall side.
+std::vector<Segment> segmentsOf(const std::vector<Point>& outline, bool rightSide)
+{
     std::vector<Segment> segs;
     for (std::size_t s = 0; s + 1 < outline.size(); ++s)
     {
@@ -119,6 +142,15 @@ void layersAlongOutline(std::vector<Point> outline, int layers, bool rightSide, 
         g.n = rightSide ? Point{g.t[1], -g.t[0]} : Point{-g.t[1], g.t[0]};
         segs.push_back(g);
     }
+    return segs;
+}
+
+// Boundary particles in `layers` rows on one side of a polyline.
+void layersAlongOutline(const std::vector<Point>& outline, int layers, bool rightSide, double dx,
+                        std::vector<Point>& out)
+{
+    const double band = layers * dx;
+    const std::vector<Segment> segs = segmentsOf(outline, rightSide);
 
     for (std::size_t s = 0; s < segs.size(); ++s)
     {
@@ -159,52 +191,135 @@ const std::vector<std::string>& regionTypes()
     return types;
 }
 
-GeneratedRegion generateRegion(const Dictionary& d, const std::string& name, double scale, double dx)
+Region readRegion(const Dictionary& d, const std::string& name, double scale)
 {
-    GeneratedRegion r;
+    Region r;
     r.name = name;
     r.line = d.startLine();
+    r.dict = &d;
     r.type = d.getWord("type", regionTypes());
+    // The keywords of each type, checked first: "outlin" is a typo, not a missing outline.
+    static const std::map<std::string, std::vector<std::string>> keywords{
+        {"fluidBox", {"min", "max"}},
+        {"fluidPolygon", {"points"}},
+        {"wall", {"outline", "layers", "side", "extendStart", "extendEnd"}},
+        {"body", {"outline", "layers", "side", "extendStart", "extendEnd"}},
+        {"slope", {"toe", "angle", "length", "layers", "side", "extendStart", "extendEnd"}},
+    };
+    d.checkKeys(keywords.at(r.type));
 
     if (r.type == "fluidBox")
     {
         const Point lo = readPoint(d, "min", scale), hi = readPoint(d, "max", scale);
         if (!(hi[0] > lo[0] && hi[1] > lo[1])) d.error("max", "must be above and to the right of min");
-        latticeInside({lo, {hi[0], lo[1]}, hi, {lo[0], hi[1]}}, dx, r.points);
+        r.polygon = {lo, {hi[0], lo[1]}, hi, {lo[0], hi[1]}};
+        r.shapeKeyword = "min";
     }
     else if (r.type == "fluidPolygon")
     {
-        latticeInside(readPoints(d, "points", scale, 3), dx, r.points);
+        r.polygon = readPoints(d, "points", scale, 3);
+        if (!(polygonArea(r.polygon) > 0)) d.error("points", "the polygon encloses no area");
+        r.shapeKeyword = "points";
     }
     else
     {
         r.particleType = (r.type == "body") ? ParticleType::body : ParticleType::wall;
-        const int layers = d.getOrDefault<int>("layers", 4);
-        if (layers < 1) d.error("layers", "must be at least 1");
-        const bool right = d.getWordOrDefault("side", {"right", "left"}, "right") == "right";
-        std::vector<Point> outline;
-        bool extendStart = false, extendEnd = false;
+        r.layers = d.getOrDefault<int>("layers", 4);
+        if (r.layers < 1) d.error("layers", "must be at least 1, found " + std::to_string(r.layers));
+        r.rightSide = d.getWordOrDefault("side", {"right", "left"}, "right") == "right";
         if (r.type == "slope")
         {
             const Point toe = readPoint(d, "toe", scale);
             const double angle = d.get<double>("angle") * M_PI / 180.0;
             const double length = scale * d.get<double>("length");
             if (!(angle > 0 && angle < M_PI / 2)) d.error("angle", "must be between 0 and 90 degrees");
-            if (!(length > 0)) d.error("length", "must be positive");
-            outline = {toe, {toe[0] + length * std::cos(angle), toe[1] + length * std::sin(angle)}};
-            extendStart = d.getOrDefault<bool>("extendStart", false);
-            extendEnd = d.getOrDefault<bool>("extendEnd", false);
+            if (!(length > 0) || !std::isfinite(length)) d.error("length", "must be positive");
+            r.outline = {toe, {toe[0] + length * std::cos(angle), toe[1] + length * std::sin(angle)}};
+            r.shapeKeyword = "toe";
         }
         else
         {
-            outline = readPoints(d, "outline", scale, 2);
-            extendStart = d.getOrDefault<bool>("extendStart", false);
-            extendEnd = d.getOrDefault<bool>("extendEnd", false);
+            r.outline = readPoints(d, "outline", scale, 2);
+            if (!(polylineLength(r.outline, false) > 0)) d.error("outline", "has no length: its points coincide");
+            r.shapeKeyword = "outline";
         }
-        layersAlongOutline(outline, layers, right, extendStart, extendEnd, dx, r.points);
+        r.extendStart = d.getOrDefault<bool>("extendStart", false);
+        r.extendEnd = d.getOrDefault<bool>("extendEnd", false);
     }
-    d.checkNoUnknownKeys();
     return r;
+}
+
+double estimateParticles(const Region& r, double dx)
+{
+    if (r.isFluid())
+        // The lattice points inside: the area, plus a row along the perimeter.
+        return polygonArea(r.polygon) / (dx * dx) + polylineLength(r.polygon, true) / dx + 1;
+    // Each segment's candidates: layers rows along its length prolonged by the band at both ends.
+    const double band = double(r.layers) * dx;
+    double n = 0;
+    for (std::size_t s = 1; s < r.outline.size(); ++s)
+    {
+        const double l = std::hypot(r.outline[s][0] - r.outline[s - 1][0], r.outline[s][1] - r.outline[s - 1][1]);
+        n += double(r.layers) * ((l + 2 * band) / dx + 4);
+    }
+    return n + (r.extendStart || r.extendEnd ? 2 * double(r.layers) * (band / dx + 1) : 0);
+}
+
+std::vector<Point> generateParticles(const Region& r, double dx)
+{
+    std::vector<Point> pts;
+    if (r.isFluid())
+        latticeInside(r.polygon, dx, pts);
+    else
+        layersAlongOutline(surfaceOutline(r, dx), r.layers, r.rightSide, dx, pts);
+    return pts;
+}
+
+BehindWalls fluidBehindWalls(const std::vector<Point>& fluid, const std::vector<const Region*>& boundaries, double dx)
+{
+    struct Surface { Segment g; const Region* region; };
+    std::vector<Surface> surfaces;
+    for (const Region* b : boundaries)
+        for (const Segment& g : segmentsOf(surfaceOutline(*b, dx), b->rightSide)) surfaces.push_back({g, b});
+
+    BehindWalls result;
+    if (surfaces.empty()) return result;
+    const double tie = 1e-9 * dx * dx;
+    for (const Point& p : fluid)
+    {
+        // The nearest point of every wall surface; where several segments share it (a
+        // joint), their normals add up to the joint's pseudo-normal.
+        double best = std::numeric_limits<double>::infinity();
+        Point q{0, 0}, n{0, 0};
+        const Region* nearest = nullptr;
+        for (const Surface& s : surfaces)
+        {
+            const double px = p[0] - s.g.a[0], pz = p[1] - s.g.a[1];
+            const double along = std::clamp(px * s.g.t[0] + pz * s.g.t[1], 0.0, s.g.length);
+            const Point c{s.g.a[0] + along * s.g.t[0], s.g.a[1] + along * s.g.t[1]};
+            const double d2 = (p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]);
+            if (d2 < best - tie)
+            {
+                best = d2;
+                q = c;
+                n = s.g.n;
+                nearest = s.region;
+            }
+            else if (d2 <= best + tie)
+                n = {n[0] + s.g.n[0], n[1] + s.g.n[1]};
+        }
+        const double side = (p[0] - q[0]) * n[0] + (p[1] - q[1]) * n[1];
+        if (side > 1e-6 * dx)
+        {
+            if (result.count == 0)
+            {
+                result.first = p;
+                result.wall = nearest->name;
+            }
+            ++result.count;
+        }
+    }
+    return result;
 }
 
 } // namespace swf::blockParticles

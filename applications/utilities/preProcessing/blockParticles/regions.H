@@ -7,6 +7,10 @@
 //   type fluidBox;      min (x z); max (x z);
 //   type fluidPolygon;  points ((x z) ...);          closed automatically
 //       Fluid particles sit on the lattice ((i+1/2) dx, (k+1/2) dx) inside the shape.
+//       The lattice is anchored at the origin (the tank bottom is z = 0), so the fluid
+//       fills whole rows: blockParticles adjusts dx (and says so) until the top of the
+//       highest fluid region is a whole number of dx above z = 0, so that the still-water
+//       level the particles fill is that top.
 //
 //   type wall;          outline ((x z) ...); layers 4; side right; extendStart no; extendEnd no;
 //   type slope;         toe (x z); angle 21.8; length 3; layers 4; side right;
@@ -23,6 +27,8 @@
 // Fluid particles closer than 0.75 dx to any boundary particle are removed: no fluid
 // particle sits inside a wall, and none nearer to one than the lattice allows
 // (0.75 dx keeps the lattice row at dx/2 from a flat wall, at distance dx from its first layer).
+// A fluid particle that remains on the wall side of its nearest wall surface (behind
+// the wall: a fluid region reaching below the floor) is an error.
 
 #include <array>
 #include <string>
@@ -35,18 +41,43 @@ namespace swf::blockParticles {
 
 using Point = std::array<double, 2>;   // (x, z)
 
-struct GeneratedRegion
+// A region as the dictionary gives it (lengths scaled), before any particle.
+struct Region
 {
     std::string name;
     std::string type;
     ParticleType particleType = ParticleType::fluid;
-    std::vector<Point> points;
     int line = 0;                        // line of the region in the dictionary
+    const Dictionary* dict = nullptr;    // for messages at its keywords
+    std::string shapeKeyword;            // the keyword holding its geometry (points, min, outline, ...)
+    std::vector<Point> polygon;          // fluid: the closed outline
+    std::vector<Point> outline;          // wall, slope, body: the wall surface
+    int layers = 4;
+    bool rightSide = true;
+    bool extendStart = false, extendEnd = false;
+
+    bool isFluid() const { return particleType == ParticleType::fluid; }
 };
 
-// Reads one region and generates its particles (lengths already scaled; dx in metres).
-GeneratedRegion generateRegion(const Dictionary& regionDict, const std::string& name,
-                               double scale, double dx);
+// Reads one region (checks its keywords; generates nothing).
+Region readRegion(const Dictionary& regionDict, const std::string& name, double scale);
+
+// An upper bound of the particles the region generates at spacing dx (computed in
+// floating point, so that an absurd dx or layers cannot overflow).
+double estimateParticles(const Region& r, double dx);
+
+// The region's particles at spacing dx: fluid on the lattice anchored at the origin,
+// boundary particles in layers along the outline.
+std::vector<Point> generateParticles(const Region& r, double dx);
+
+// Fluid particles on the wall side of the nearest wall surface of `boundaries`.
+struct BehindWalls
+{
+    std::size_t count = 0;
+    Point first{0, 0};                  // one of them
+    std::string wall;                   // the boundary region it is behind
+};
+BehindWalls fluidBehindWalls(const std::vector<Point>& fluid, const std::vector<const Region*>& boundaries, double dx);
 
 // Names of the valid region types, for messages.
 const std::vector<std::string>& regionTypes();
