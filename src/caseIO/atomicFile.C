@@ -1,6 +1,7 @@
 #include "atomicFile.H"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -155,11 +156,13 @@ void writeAtomically(const fs::path& target, const std::function<void(std::ostre
     syncPath(parentOrDot(target));
 }
 
-// POSIX has no atomic exchange of two folders (rename() onto a non-empty folder fails).
-// So: target -> target.old.<pid>, tmp -> target, then remove the old one. A crash at
+// rename() cannot replace a non-empty folder. Linux exchanges two folders atomically
+// (renameat2 RENAME_EXCHANGE): `target` always names a complete folder, and the old one,
+// left under the temporary name, is removed. Where the file system cannot exchange,
+// POSIX: target -> target.old.<pid>, tmp -> target, then remove the old one. A crash at
 // any point leaves either the old or the new complete folder under some name, never a
-// half-written one under `target`; listTimes ignores the ".old.<pid>" and ".tmp" names
-// since they do not parse as numbers.
+// half-written one under `target` (removeStaleTemporaries puts a lone .old back);
+// listTimes ignores the ".old.<pid>" and ".tmp" names since they do not parse as numbers.
 void renameFolderAtomically(const fs::path& tmpFolder, const fs::path& target)
 {
     std::error_code ec;
@@ -168,6 +171,17 @@ void renameFolderAtomically(const fs::path& tmpFolder, const fs::path& target)
 
     removeStaleTemporaries(parentOrDot(target));
     syncTree(tmpFolder);
+
+    if (fs::is_directory(fs::symlink_status(target, ec)) &&
+        ::renameat2(AT_FDCWD, tmpFolder.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0)
+    {
+        syncPath(parentOrDot(target));
+        fs::remove_all(tmpFolder, ec);     // the previous version
+        if (ec)
+            fatal("'" + target.string() + "' was replaced, but its previous version, now '" + tmpFolder.string()
+                  + "', could not be removed: " + ec.message());
+        return;
+    }
 
     fs::path old;
     if (fs::exists(fs::symlink_status(target, ec)))

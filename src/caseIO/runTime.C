@@ -100,6 +100,7 @@ RunTime::RunTime(const std::filesystem::path& caseDir, const Dictionary& d)
 
     time_ = startTime_;
     lastWriteName_ = startTimeName_;
+    lastWriteValue_ = startTime_;
     lastWriteIndex_ = long(std::floor(startTime_ / writeInterval_ + 1e-9));
 
     if (writeControl_ != "timeStep")
@@ -112,7 +113,8 @@ RunTime::RunTime(const std::filesystem::path& caseDir, const Dictionary& d)
         {
             const int from = precision_;
             precision_ = p;
-            warnPrecision(from, endTime_);
+            warnPrecision(from, "the write times apart (every " + swf::timeName(writeInterval_, 17) + " s up to " +
+                                    swf::timeName(endTime_, 17) + " s)");
         }
     }
 
@@ -148,23 +150,28 @@ int RunTime::precisionForWriteTimes() const
 
     for (int p = precision_; p <= 17; ++p)
     {
-        bool distinct = true;
+        bool apart = true;
         for (const auto& t : runs)
-            for (std::size_t i = 1; i < t.size() && distinct; ++i)
-                distinct = t[i] - t[i - 1] <= 1e-12 * std::max(1.0, std::abs(t[i])) ||
-                           nameValue(swf::timeName(t[i], p)) != nameValue(swf::timeName(t[i - 1], p));
-        if (distinct) return p;
+            for (std::size_t i = 1; i < t.size() && apart; ++i)
+                apart = t[i] - t[i - 1] <= 1e-12 * std::max(1.0, std::abs(t[i])) ||
+                        namesApart(t[i], swf::timeName(t[i], p), t[i - 1], swf::timeName(t[i - 1], p));
+        if (apart) return p;
     }
     return 18;
 }
 
-void RunTime::warnPrecision(int from, double t) const
+bool RunTime::namesApart(double t, const std::string& name, double tPrevious, const std::string& previousName)
+{
+    const double v = nameValue(name);
+    return v != nameValue(previousName) && std::abs(v - t) <= 0.1 * std::abs(t - tPrevious);
+}
+
+void RunTime::warnPrecision(int from, const std::string& why) const
 {
     std::cerr << "Warning: " << controlDictFile_;
     if (precisionLine_ > 0) std::cerr << ':' << precisionLine_;
-    std::cerr << ": timePrecision " << from << " cannot tell the write times apart (up to t = "
-              << swf::timeName(t, 17) << " s, writeInterval " << swf::timeName(writeInterval_, 17)
-              << " s): using timePrecision " << precision_ << "\n";
+    std::cerr << ": timePrecision " << from << " cannot name " << why << ": using timePrecision " << precision_
+              << "\n";
 }
 
 double RunTime::nextWriteTime() const
@@ -214,14 +221,18 @@ void RunTime::requestWrite()
     writeNow_ = true;
     // Never two times in one folder: raise the precision (OpenFOAM's Time does the same).
     const int from = precision_;
-    while (precision_ < 17 && nameValue(timeName()) == nameValue(lastWriteName_)) ++precision_;
-    if (precision_ != from) warnPrecision(from, time_);
+    while (precision_ < 17 && !namesApart(time_, timeName(), lastWriteValue_, lastWriteName_)) ++precision_;
+    if (precision_ != from)
+        warnPrecision(from, "the write time " + swf::timeName(time_, 17) + " s apart from the previous one, " +
+                                swf::timeName(lastWriteValue_, 17) + " s");
     lastWriteName_ = timeName();
+    lastWriteValue_ = time_;
 }
 
 void RunTime::setTime(double t, long index)
 {
     time_ = t;
+    lastWriteValue_ = t;
     timeIndex_ = index;
     lastWriteIndex_ = long(std::floor(t / writeInterval_ + 1e-6));
 }

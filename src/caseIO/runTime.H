@@ -20,7 +20,9 @@
 // Two written times never share a folder name: when timePrecision is too small to tell
 // the write times apart (timePrecision 1, writeInterval 0.02), the precision is raised
 // to the smallest that does, with a warning, as OpenFOAM does; with writeControl timeStep
-// (write times not known in advance) the same is done at the write that would collide.
+// (write times not known in advance) the same is done at the write that needs it. A
+// name must also stand for its time, to a tenth of the spacing of the writes (folder 0.1
+// never holds t = 0.14).
 //
 // endTime before startTime is an error. With startFrom latestTime, a case whose latest
 // time is at or after endTime has nothing to do: the constructor throws NothingToDo, and
@@ -82,13 +84,17 @@ private:
     bool writeNow_ = false;
     std::string startTimeName_;
     std::string lastWriteName_;   // the folder name of the last write (or of the start)
+    double lastWriteValue_ = 0;   // and its time
     long lastWriteIndex_ = 0;     // for runTime: index of the last write interval passed
 
     double nextWriteTime() const;
+    // Does `name` stand for time t, written after tPrevious (named previousName)? It must
+    // differ from the previous name and lie within a tenth of the spacing of t.
+    static bool namesApart(double t, const std::string& name, double tPrevious, const std::string& previousName);
     // The smallest precision >= precision_ that names every write time of
-    // (startTime, endTime] apart (adjustableRunTime and runTime).
+    // (startTime, endTime] so (adjustableRunTime and runTime).
     int precisionForWriteTimes() const;
-    void warnPrecision(int from, double t) const;
+    void warnPrecision(int from, const std::string& why) const;
 };
 
 } // namespace swf

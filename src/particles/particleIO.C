@@ -311,7 +311,7 @@ void writeParticleTime(const fs::path& caseDir, const std::string& timeName, dou
                        const std::function<void(const fs::path& tmpFolder)>& extra)
 {
     const fs::path target = caseDir / timeName;
-    const fs::path tmp = caseDir / (timeName + ".tmp");
+    const fs::path tmp = caseDir / (timeName + temporarySuffix());   // .tmp.<pid>: see removeStaleTemporaries
     std::error_code ec;
     fs::remove_all(tmp, ec);   // left over from a crash
     fs::create_directories(tmp, ec);

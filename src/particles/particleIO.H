@@ -6,7 +6,7 @@
 //                                 id (Int64), type (UInt8), bodyId (Int32); field data:
 //                                 time, dx, bodyNames (string array).
 //   <case>/<caseName>.pvd         collection of every written time, rewritten atomically.
-// A time is written into "<time>.tmp/" then renamed, so a crash never leaves a half
+// A time is written into "<time>.tmp.<pid>/" then renamed, so a crash never leaves a half
 // time folder. Reading back gives bit-identical arrays.
 
 #include <filesystem>
@@ -18,7 +18,7 @@
 namespace swf {
 
 // Write `particles` into caseDir/timeName/particles.vtp and update the .pvd.
-// `extra`, if given, is called with the temporary folder (caseDir/timeName.tmp/) after
+// `extra`, if given, is called with the temporary folder (caseDir/timeName.tmp.<pid>/) after
 // particles.vtp is in it and before the folder is renamed into place, so callers can add
 // files (e.g. uniform/time for restart) that appear atomically with the particles.
 // An existing caseDir/timeName is replaced as a whole.

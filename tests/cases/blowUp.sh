@@ -58,5 +58,5 @@ last=$(ls -d [0-9]* | sort -g | tail -n 1)
 [ "$last" != 0 ] || fail "no time was written before the blow-up"
 "$PY" -c "import vtk,sys; r=vtk.vtkXMLPolyDataReader(); r.SetFileName('$last/particles.vtp'); r.Update(); sys.exit(r.GetOutput().GetNumberOfPoints()==0)" \
     || fail "the last good time $last is not readable"
-ls -d *.tmp 2>/dev/null && fail "a temporary folder was left"
+ls -d *.tmp* 2>/dev/null && fail "a temporary folder was left"
 echo OK

@@ -17,7 +17,7 @@ latest=$(ls -d [0-9]* | sort -g | tail -n 1)
 [ "$latest" != 0 ] || fail "no time written"
 [ -f "$latest/particles.vtp" ] && [ -f "$latest/uniform/time" ] || fail "time $latest incomplete"
 grep -q "file=\"$latest/particles.vtp\"" case.pvd || fail ".pvd does not list $latest"
-ls -d *.tmp 2>/dev/null && fail "a temporary folder was left"
+ls -d *.tmp* 2>/dev/null && fail "a temporary folder was left"
 setEntry system/controlDict endTime "$(awk -v t="$latest" 'BEGIN{print t + 0.001}')"
 sphWaveFoam > log.sphWaveFoam.2 2>&1 || fail "continuing after the signal"
 grep -q "Restart at time $latest" log.sphWaveFoam.2 || fail "did not continue from $latest"

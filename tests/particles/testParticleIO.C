@@ -190,7 +190,7 @@ TEST(ParticleIO, timeFoldersAndPvd)
     writeParticleTime(dir.path(), timeName(0.05), 0.05, b);
     writeParticleTime(dir.path(), timeName(0), 0, a, [](const fs::path& tmp) {
         EXPECT_TRUE(fs::is_regular_file(tmp / "particles.vtp"));
-        EXPECT_EQ(tmp.filename().string(), "0.tmp");
+        EXPECT_EQ(tmp.filename().string(), "0" + temporarySuffix());
         fs::create_directories(tmp / "uniform");
         writeFile(tmp / "uniform" / "time", "value 0;\n");
     });
