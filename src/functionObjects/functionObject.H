@@ -58,6 +58,9 @@ public:
     const std::string& name() const { return name_; }
     const std::filesystem::path& outputDir() const { return outputDir_; }
 
+    // Opens the output and writes its header (and the first sample). Called once every
+    // entry has been built: a bad entry stops the run before any output is written.
+    virtual void start(const SphSolver& solver, const RunTime& runTime) = 0;
     virtual void execute(const SphSolver& solver, const RunTime& runTime) = 0;
     virtual void end() {}
 

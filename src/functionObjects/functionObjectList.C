@@ -50,6 +50,7 @@ FunctionObjectList::FunctionObjectList(const Dictionary& controlDict, const RunT
         const std::string type = d.getWord("type", types());
         objects_.push_back(registry().at(type)(name, d, runTime, solver));
     }
+    for (auto& f : objects_) f->start(solver, runTime);
 }
 
 void FunctionObjectList::execute(const SphSolver& solver, const RunTime& runTime)

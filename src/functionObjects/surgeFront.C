@@ -51,10 +51,14 @@ SurgeFront::SurgeFront(const std::string& name, const Dictionary& d, const RunTi
     if (minParticles_ < 1 || minParticles_ > 13)
         d.error("minParticles", "must be between 1 and 13 (the lattice points within 2 dx), found " +
                                     std::to_string(minParticles_));
+}
 
-    createOutputDir(outputDir(), "surgeFront " + name);
+void SurgeFront::start(const SphSolver& solver, const RunTime& runTime)
+{
+    const ParticleSet& P = solver.particles();
+    createOutputDir(outputDir(), "surgeFront " + name());
     out_.open(outputDir() / "surgeFront.dat");
-    if (!out_) fatal("surgeFront " + name + ": cannot write " + (outputDir() / "surgeFront.dat").string());
+    if (!out_) fatal("surgeFront " + name() + ": cannot write " + (outputDir() / "surgeFront.dat").string());
     out_ << "# Surge front: largest x of a fluid particle within " << maxHeight_ << " m of the bottom z = "
          << bottom_ << " m with at least " << minParticles_ << " fluid particles within 2 dx = " << 2 * P.dx
          << " m of it\n";

@@ -37,6 +37,7 @@ class SurgeFront : public FunctionObject
 public:
     SurgeFront(const std::string& name, const Dictionary& dict, const RunTime& runTime, const SphSolver& solver);
 
+    void start(const SphSolver& solver, const RunTime& runTime) override;
     void execute(const SphSolver& solver, const RunTime& runTime) override;
 
     // The front of a particle set by the definition above (NaN when no particle qualifies).

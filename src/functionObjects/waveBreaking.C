@@ -64,10 +64,13 @@ WaveBreaking::WaveBreaking(const std::string& name, const Dictionary& d, const R
     if (!(crestHeight >= 0) || !(zMin_ < tank.zMax))
         d.error("crestHeight", "must be at least 0 and keep stillWaterLevel + crestHeight below the top of the tank, "
                                "z = " + std::to_string(tank.zMax) + " m");
+}
 
-    createOutputDir(outputDir(), "waveBreaking " + name);
+void WaveBreaking::start(const SphSolver& solver, const RunTime& runTime)
+{
+    createOutputDir(outputDir(), "waveBreaking " + name());
     out_.open(outputDir() / "waveBreaking.dat");
-    if (!out_) fatal("waveBreaking " + name + ": cannot write " + (outputDir() / "waveBreaking.dat").string());
+    if (!out_) fatal("waveBreaking " + name() + ": cannot write " + (outputDir() / "waveBreaking.dat").string());
     out_ << "# Kinematic breaking criterion u > c: largest u/c of the fluid particles with " << xMin_
          << " <= x <= " << xMax_ << " m and z > " << zMin_ << " m, c = " << celerity_ << " m/s\n";
     out_ << "# Time  maxUByC  x\n";

@@ -43,6 +43,7 @@ class WaveBreaking : public FunctionObject
 public:
     WaveBreaking(const std::string& name, const Dictionary& dict, const RunTime& runTime, const SphSolver& solver);
 
+    void start(const SphSolver& solver, const RunTime& runTime) override;
     void execute(const SphSolver& solver, const RunTime& runTime) override;
     void end() override;
 

@@ -68,9 +68,13 @@ WaveGauges::WaveGauges(const std::string& name, const Dictionary& d, const RunTi
     const TankExtent tank = TankExtent::of(solver.particles());
     x_ = readPositions(d, &tank);
     sampleInterval_ = readSampleInterval(d, runTime, solver.stableDeltaT());
-    createOutputDir(outputDir(), "waveGauges " + name);
+}
+
+void WaveGauges::start(const SphSolver&, const RunTime& runTime)
+{
+    createOutputDir(outputDir(), "waveGauges " + name());
     out_.open(outputDir() / "surfaceElevation.dat");
-    if (!out_) fatal("waveGauges " + name + ": cannot write " + (outputDir() / "surfaceElevation.dat").string());
+    if (!out_) fatal("waveGauges " + name() + ": cannot write " + (outputDir() / "surfaceElevation.dat").string());
     writeHeader(out_, x_, elevation_.stillWaterLevel());
     nextSample_ = runTime.value();
 }

@@ -29,6 +29,7 @@ class WaveGauges : public FunctionObject
 public:
     WaveGauges(const std::string& name, const Dictionary& dict, const RunTime& runTime, const SphSolver& solver);
 
+    void start(const SphSolver& solver, const RunTime& runTime) override;
     void execute(const SphSolver& solver, const RunTime& runTime) override;
     const std::vector<double>& positions() const { return x_; }
 

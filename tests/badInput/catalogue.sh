@@ -39,7 +39,7 @@ bad_endTimeBelowRestart() {
 bad_endTimeAtRestart() {
     prepare ran
     run sphWaveFoam; expectStatus 0
-    expectIn "the latest time 0.002" "nothing to do; raise endTime"
+    expectIn "the latest time 0.002" "system/controlDict:19): nothing to do; raise endTime"
 }
 bad_startTimeWithoutFolder() {
     prepare; edit $CD 's/^startFrom .*/startFrom startTime;/' 's/^startTime .*/startTime 0.5;/'
@@ -159,8 +159,9 @@ bad_functionObjectNotADictionary() {
     run sphWaveFoam; expectError
     expectWhere $CD probes; expectIn "a function object is a dictionary"
 }
+# After the gauges: a bad entry stops the run before any function object writes.
 bad_surgeFrontTooManyParticles() {
-    prepare; edit $CD 's/^    gauges$/    front { type surgeFront; minParticles 20; }\n    gauges/'
+    prepare; edit $CD '/^functions/,/^}/ s/^}$/    front { type surgeFront; minParticles 20; }\n}/'
     run sphWaveFoam; expectError
     expectWhere $CD minParticles '^ *front '; expectIn "between 1 and 13"
 }

@@ -356,6 +356,27 @@ const BadCase badCases[] = {
      "    box { type wall; outline ((0 0) (10 0) (10 5) (0 5) (0 0)); }\n"
      "}\n",
      2, {"dx", "positive"}},
+    {"fluid behind a wall",
+     "dx 1;\n"
+     "regions\n"
+     "{\n"
+     "    box { type wall; outline ((0 10) (0 0) (10 0) (10 10)); }\n"
+     "    water\n"
+     "    {\n"
+     "        type fluidBox;\n"
+     "        min (0 -8);\n"                   // line 8: 8 rows below the floor, 4 of them behind its wall
+     "        max (10 5);\n"
+     "    }\n"
+     "}\n",
+     8, {"keyword 'min'", "region 'water' reaches outside the walls", "behind 'box'"}},
+    {"a million layers",
+     "dx 1;\n"
+     "regions\n"
+     "{\n"
+     "    water { type fluidBox; min (0 0); max (10 5); }\n"
+     "    box { type wall; outline ((0 0) (10 0) (10 5)); layers 100000000; }\n"    // line 5
+     "}\n",
+     5, {"keyword 'layers'", "particles (water", "bytes", "MemAvailable", "-allowLargeCase"}},
     {"fluid outside every wall",
      "dx 1;\n"
      "regions\n"
@@ -410,4 +431,32 @@ TEST(BlockParticles, goodInputReplacesZero)
     writeFile(c.dir() / "0" / "particles.vtp", "old");
     ASSERT_EQ(c.run(), 0) << c.err();
     EXPECT_EQ(readParticleTime(c.dir(), "0").size(), 222u);
+}
+
+// A fluid top that is not a whole number of dx above z = 0: dx is adjusted so that the
+// lattice fills exactly to that top (the still-water level), and blockParticles says so.
+TEST(BlockParticles, dxAdjustedSoThatTheFluidFillsToItsTop)
+{
+    TempCase c;
+    c.writeDict("dx 1;\n"
+                "regions\n"
+                "{\n"
+                "    water { type fluidBox; min (0 0); max (10 5.3); }\n"
+                "    box   { type wall; outline ((0 8) (0 0) (10 0) (10 8)); }\n"
+                "}\n");
+    ASSERT_EQ(c.run(), 0) << c.err();
+    const ParticleSet P = readParticleTime(c.dir(), "0");
+    EXPECT_NEAR(P.dx, 5.3 / 5, 1e-15);      // 5.3 rows of dx 1 -> 5 rows of 1.06
+    double top = -1e300;
+    std::size_t fluid = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.isFluid(i))
+        {
+            top = std::max(top, P.z[i] + 0.5 * P.dx);
+            ++fluid;
+        }
+    EXPECT_NEAR(top, 5.3, 1e-12);
+    EXPECT_EQ(fluid, 9u * 5u);              // columns at (i + 1/2) 1.06 < 10: 9 of them
+    EXPECT_NE(c.out().find("using dx = 1.06 m (5 rows)"), std::string::npos) << c.out();
+    EXPECT_NE(c.out().find("Still-water level z = 5.3 m"), std::string::npos) << c.out();
 }

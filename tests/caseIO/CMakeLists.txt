@@ -1,4 +1,5 @@
 swf_add_test(testDictionary SOURCES testDictionary.C LIBS swfCaseIO)
 swf_add_test(testTimeFolders SOURCES testTimeFolders.C LIBS swfCaseIO)
+swf_add_test(testRunTime SOURCES testRunTime.C LIBS swfCaseIO)
 add_test(NAME foamDictionaryCompat COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foamDictionaryCompat.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(foamDictionaryCompat PROPERTIES SKIP_RETURN_CODE 77)

@@ -36,10 +36,11 @@ using namespace swf::blockParticles;
 
 namespace {
 
-// Peak memory of blockParticles per particle: the region's points (16 B), the particle
-// set (85 B, twice while growing), the two spatial hashes (about 100 B each) and VTK's
-// copies when writing (points, velocity, cells: about 70 B). Measured: see README.
-constexpr double bytesPerParticle = 450;
+// Peak memory of blockParticles per particle: the region's points, the particle set
+// (85 B, more while growing), the spatial hashes and VTK's copies when writing. Measured:
+// peak resident memory 37.8 MB for the flap tank at lambda/100 (66,284 particles) and
+// 285 MB at lambda/400 (1,015,082), 267 B a particle; 300 B leaves a margin.
+constexpr double bytesPerParticle = 300;
 
 struct Box { double xmin = 1e300, xmax = -1e300, zmin = 1e300, zmax = -1e300; };
 
