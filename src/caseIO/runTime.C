@@ -59,7 +59,9 @@ RunTime::RunTime(const std::filesystem::path& caseDir, const Dictionary& d)
     if (startFrom == "latestTime")
     {
         const auto times = listTimes(caseDir);
-        if (times.empty()) fatal(d.fileName() + ": startFrom latestTime, but the case " + caseDir.string() + " has no time folder");
+        if (times.empty())
+            d.error("startFrom", "latestTime, but the case " + caseDir.string() + " has no time folder (run "
+                                 "blockParticles first)");
         startTime_ = times.back().value;
         startTimeName_ = times.back().name;
     }
@@ -84,10 +86,11 @@ RunTime::RunTime(const std::filesystem::path& caseDir, const Dictionary& d)
     const double tolStart = 1e-12 * std::max(1.0, std::abs(configuredStart));
     if (!std::isfinite(endTime_) || endTime_ < configuredStart - tolStart ||
         (startFrom == "startTime" && endTime_ <= configuredStart + tolStart))
-        d.error("endTime", "must be after startTime " + timeName(configuredStart) + ", found " + toString(Token::makeNumber(endTime_)) +
-                               ": nothing would run");
+        d.error("endTime", "must be after startTime " + timeName(configuredStart) + ", found " +
+                               toString(Token::makeNumber(endTime_)) + ": nothing would run");
 
-    writeControl_ = d.getWordOrDefault("writeControl", {"adjustableRunTime", "runTime", "timeStep"}, "adjustableRunTime");
+    writeControl_ =
+        d.getWordOrDefault("writeControl", {"adjustableRunTime", "runTime", "timeStep"}, "adjustableRunTime");
     writeInterval_ = d.get<double>("writeInterval");
     if (!(writeInterval_ > 0) || !std::isfinite(writeInterval_))
         d.error("writeInterval", "must be positive, found " + toString(Token::makeNumber(writeInterval_)));
@@ -107,7 +110,8 @@ RunTime::RunTime(const std::filesystem::path& caseDir, const Dictionary& d)
     {
         const int p = precisionForWriteTimes();
         if (p > 17)
-            d.error("writeInterval", toString(Token::makeNumber(writeInterval_)) + " s is too small to name the write times up to endTime " +
+            d.error("writeInterval", toString(Token::makeNumber(writeInterval_)) +
+                                         " s is too small to name the write times up to endTime " +
                                          toString(Token::makeNumber(endTime_)) + " s apart, even with 17 digits");
         if (p > precision_)
         {
@@ -132,9 +136,9 @@ int RunTime::precisionForWriteTimes() const
     // closest pairs lie at the largest times, so a long run checks its first and last
     // write times only (advance() checks every write as it comes).
     const double w = writeInterval_;
+    if (!(std::abs(endTime_) / w < 1e15 && std::abs(startTime_) / w < 1e15)) return 18;
     const long kFirst = long(std::floor(startTime_ / w + 1e-9)) + 1;
     const long kLast = std::max(kFirst - 1, long(std::ceil(endTime_ / w - 1e-9)) - 1);
-    if (!(endTime_ / w < 1e15)) return 18;
     constexpr long span = 5000;
     std::vector<std::vector<double>> runs(1, std::vector<double>{startTime_});
     for (long k = kFirst; k <= kLast; ++k)

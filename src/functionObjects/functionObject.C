@@ -45,8 +45,8 @@ double readSampleInterval(const Dictionary& d, const RunTime& runTime, double de
         d.error("sampleInterval", "must be 0 (every time step) or a positive interval [s], found " + fmt(s));
     if (s > 0 && deltaT > 0 && s < 0.1 * deltaT)
         d.error("sampleInterval", fmt(s) + " s is far below the time step (" + fmt(deltaT) +
-                                      " s at the start): every step would be sampled; valid: 0 (every step) or at least " +
-                                      fmt(0.1 * deltaT) + " s");
+                                      " s at the start): every step would be sampled; valid: 0 (every step) "
+                                      "or at least " + fmt(0.1 * deltaT) + " s");
     const double run = runTime.endTime() - runTime.value();
     if (s > run && run > 0)
         std::cerr << "Warning: " << d.fileName() << ':' << d.lineOf("sampleInterval") << ": sampleInterval " << fmt(s)

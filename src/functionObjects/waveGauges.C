@@ -33,14 +33,15 @@ std::vector<double> WaveGauges::readPositions(const Dictionary& d, const TankExt
         const double a = line.get<double>("start"), b = line.get<double>("end");
         const int n = line.get<int>("nPoints");
         if (n < 1 || n > 10000) line.error("nPoints", "must be between 1 and 10000, found " + std::to_string(n));
-        if (n > 1 && !(a != b)) line.error("end", "must differ from start when nPoints > 1 (the gauges would coincide)");
+        if (n > 1 && !(a != b))
+            line.error("end", "must differ from start when nPoints > 1 (the gauges would coincide)");
         for (const char* key : {"start", "end"})
         {
             const double v = line.get<double>(key);
+            const std::size_t gauge = x.size() + (key[0] == 'e' ? std::size_t(n - 1) : 0);
             if (!std::isfinite(v)) line.error(key, "must be a finite position");
             if (tank)
-                if (const std::string why = outsideWater(v, x.size() + (key[0] == 'e' ? n - 1 : 0), *tank); !why.empty())
-                    line.error(key, why);
+                if (const std::string why = outsideWater(v, gauge, *tank); !why.empty()) line.error(key, why);
         }
         for (int k = 0; k < n; ++k) x.push_back(n == 1 ? a : a + (b - a) * k / (n - 1));
     }

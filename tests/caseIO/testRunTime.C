@@ -64,7 +64,8 @@ TEST(RunTime, precisionRaisedUntilEveryWriteTimeHasItsOwnName)
     ASSERT_EQ(names.size(), 10u);
     const std::set<std::string> distinct(names.begin(), names.end());
     EXPECT_EQ(distinct.size(), names.size());
-    for (std::size_t k = 0; k < names.size(); ++k) EXPECT_DOUBLE_EQ(std::strtod(names[k].c_str(), nullptr), 0.02 * double(k + 1));
+    for (std::size_t k = 0; k < names.size(); ++k)
+        EXPECT_DOUBLE_EQ(std::strtod(names[k].c_str(), nullptr), 0.02 * double(k + 1));
 }
 
 // Far from 0 the names need more digits: 1000.02 apart from 1000.

@@ -128,7 +128,8 @@ int main(int argc, char** argv)
         const double scale = dict.getOrDefault<double>("scale", 1.0);
         if (!(scale > 0) || !std::isfinite(scale)) dict.error("scale", "must be positive, found " + fmt(scale));
         const double dxUnscaled = dict.get<double>("dx");
-        if (!(dxUnscaled > 0) || !std::isfinite(dxUnscaled)) dict.error("dx", "must be positive, found " + fmt(dxUnscaled));
+        if (!(dxUnscaled > 0) || !std::isfinite(dxUnscaled))
+            dict.error("dx", "must be positive, found " + fmt(dxUnscaled));
         double dx = scale * dxUnscaled;
         const Dictionary& regionsDict = dict.subDict("regions");
 
