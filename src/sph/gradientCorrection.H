@@ -11,8 +11,16 @@
 // (N_i < fullSupportFraction * max_k N_k; 0.65, the free-surface rule, by default),
 // L falls back to the identity:
 //   kernelGradientCorrection { type bonetLok; minDeterminant 0.1; fullSupportFraction 0.65; }
+// blendFraction b > 0 ramps the correction in instead of switching it on: with
+// beta = clamp((N_i - f max N)/(b max N), 0, 1), L_i = I + beta (M^-1 - I), so the rows
+// below the free surface, whose support is truncated, get a partial correction and the
+// still water is not pushed by the correction's loss of antisymmetry there:
+//   kernelGradientCorrection { type bonetLok; fullSupportFraction 0.75; blendFraction 0.2; }
 // none: grad~ = grad, and L is never computed.
 
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace swf {
@@ -29,7 +37,10 @@ struct BonetLokCorrection
     static constexpr bool enabled = true;
     double minDeterminant = 0.1;
     double fullSupportFraction = 0.65;   // correct only where N_i >= this * max_k N_k
-    double minNeighbours = 0;            // that count, set every evaluation
+    double blendFraction = 0;            // L = I + beta (M^-1 - I), beta from 0 at that count to 1
+                                         // at (fullSupportFraction + blendFraction) max_k N_k
+    double minNeighbours = 0;            // fullSupportFraction * max_k N_k, set every evaluation
+    double blendNeighbours = 0;          // blendFraction * max_k N_k, set every evaluation
 };
 
 // L_i = [[xx, xz], [xz, zz]]; the identity by default.
@@ -46,5 +57,67 @@ inline void applyCorrection(double Lxx, double Lxz, double Lzz, double& gx, doub
     gx = cx;
     gz = cz;
 }
+
+// -- As the first argument of a pair pass (pairLoop.H) ----------------------------
+
+// No correction: L_i = I, nothing summed.
+struct IdentityCorrection
+{
+    static constexpr int sums = 0;
+    struct Local
+    {
+        void start(double*) const {}
+        template<class P>
+        void pair(double*, const P&) const {}
+    };
+    Local at(std::size_t) const { return {}; }
+    CorrectionMatrix finish(std::size_t, const double*) const { return {}; }
+};
+
+// The moments M = - sum_j V_j F_ij r_ij (x) r_ij of eq. 14, summed with the pass's terms,
+// and L_i = M^-1 from them: the identity where the support is not full (N_i below
+// minNeighbours) or M is ill-conditioned (det <= minDeterminant).
+struct CorrectionMoments
+{
+    static constexpr int sums = 3;
+    BonetLokCorrection correction;
+    const double* V = nullptr;
+    const std::uint32_t* N = nullptr;
+
+    struct Local
+    {
+        const double* __restrict V;
+        void start(double* s) const { s[0] = s[1] = s[2] = 0; }
+        template<class P>
+        void pair(double* s, const P& p) const
+        {
+            const double sV = -V[p.j] * p.F;
+            s[0] += sV * p.ex * p.ex;
+            s[1] += sV * p.ex * p.ez;
+            s[2] += sV * p.ez * p.ez;
+        }
+    };
+    Local at(std::size_t) const { return {V}; }
+    CorrectionMatrix finish(std::size_t i, const double* s) const
+    {
+        CorrectionMatrix L;
+        const double Mxx = s[0], Mxz = s[1], Mzz = s[2];
+        const double det = Mxx * Mzz - Mxz * Mxz;
+        if (double(N[i]) >= correction.minNeighbours && det > correction.minDeterminant)
+        {
+            L.xx = Mzz / det;
+            L.xz = -Mxz / det;
+            L.zz = Mxx / det;
+            if (correction.blendNeighbours > 0)
+            {
+                const double beta = std::min(1.0, (double(N[i]) - correction.minNeighbours) / correction.blendNeighbours);
+                L.xx = 1.0 + beta * (L.xx - 1.0);
+                L.xz = beta * L.xz;
+                L.zz = 1.0 + beta * (L.zz - 1.0);
+            }
+        }
+        return L;
+    }
+};
 
 } // namespace swf

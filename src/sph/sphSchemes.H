@@ -34,6 +34,7 @@
 // grow spurious velocities in still water). Any entry overrides its preset; an absent entry takes
 // the preset's choice; `type none` builds nothing.
 
+#include <memory>
 #include <string>
 #include <variant>
 
@@ -43,7 +44,10 @@
 #include "gradientCorrection.H"
 #include "gradientFactors.H"
 #include "kernel.H"
+#include "registry.H"
+#include "timeIntegrator.H"
 #include "viscosity.H"
+#include "wallTreatment.H"
 
 namespace swf {
 
@@ -51,10 +55,9 @@ using KernelChoice = std::variant<QuinticKernel, WendlandC2Kernel>;
 using GradientCorrectionChoice = std::variant<NoKernelGradientCorrection, BonetLokCorrection>;
 using ViscosityChoice = std::variant<LaminarViscosity, NoViscosity, ArtificialViscosity, LaminarArtificialViscosity>;
 using DensityFilterChoice = std::variant<ShepardDensityFilter, NoDensityFilter>;
-using DensityDiffusionChoice = std::variant<NoDensityDiffusion, FourtakasDensityDiffusion>;
+using DensityDiffusionChoice = std::variant<NoDensityDiffusion, FourtakasDensityDiffusion, AntuonoDensityDiffusion>;
 
 enum class MassRule { constant, numberDensity };
-enum class WallTreatment { dynamic, adami };
 enum class EpsilonUnits { dxInMetres, dimensionless };
 
 struct FreeSurfaceScheme
@@ -75,9 +78,19 @@ struct FreeSurfaceCorrectionScheme
 struct ShiftingScheme
 {
     bool enabled = false;
+    std::string type = "xu";          // xu | deltaPlus (shifting.H)
+    double surfaceFraction = 0.9;     // deltaPlus: tangential only where N_i < this * max_k N_k
     double coefficient = 0.04;        // beta of physics.md eq. 17
     bool shiftFreeSurface = false;
     double fullSupportFraction = 0.65;   // spare particles with N_i < this * max_k N_k
+};
+
+// The Shepard filter (eq. 15) applied to the state itself every `interval` steps, after
+// the step (as DualSPHysics' and Colagrossi & Landrini's periodic reinitialisation).
+struct DensityReinitialisationScheme
+{
+    bool enabled = false;
+    int interval = 30;
 };
 
 struct SoundSpeedScheme
@@ -109,12 +122,16 @@ struct SphSchemes
     FreeSurfaceScheme freeSurface;
     FreeSurfaceCorrectionScheme freeSurfaceCorrection;
     ShiftingScheme shifting;
-    WallTreatment wallTreatment = WallTreatment::dynamic;
+    std::shared_ptr<const WallTreatment> wallTreatment;        // set by read()
+    std::shared_ptr<const TimeIntegrator> timeIntegration;     // set by read()
+    DensityReinitialisationScheme densityReinitialisation;
     SoundSpeedScheme soundSpeed;
     TimeStepScheme timeStep;
     double densityMin = 0.8, densityMax = 1.2;
     GradientFactorChoice gradientFactors = CachedGradientFactors{};
     bool gradientFactorsAuto = true;    // chosen by chooseFor() from the particle count
+
+    SphSchemes();     // dynamic walls and the predictor-corrector until read() says otherwise
 
     // Reads system/sphSchemes; refuses unknown names and combinations that cannot work.
     static SphSchemes read(const Dictionary& dict);
@@ -129,5 +146,16 @@ struct SphSchemes
 // The kernel and viscosity objects for a given h and nu (built once at start).
 KernelChoice makeKernel(const SphSchemes& s, double h);
 ViscosityChoice makeViscosity(const SphSchemes& s, double h, double nu);
+
+// The registries of the model families (sphSchemes.C, the one file that maps names to
+// types): one add() line per model.
+struct ViscosityParameters
+{
+    double alpha = 0.01, h = 1, nu = 1e-6;
+};
+const Registry<KernelChoice(double h)>& kernels();
+const Registry<ViscosityChoice(const ViscosityParameters&)>& viscosities();
+const Registry<std::shared_ptr<const WallTreatment>(const Dictionary&)>& wallTreatments();
+const Registry<std::shared_ptr<const TimeIntegrator>(const Dictionary&)>& timeIntegrators();
 
 } // namespace swf

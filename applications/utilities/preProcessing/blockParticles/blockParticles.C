@@ -118,6 +118,7 @@ int main(int argc, char** argv)
     args.addOptions()("allowLargeCase", "Generate the particles even if the estimated memory exceeds what the machine "
                                         "has available");
     args.parse(argc, argv);
+    applyThreadDefaults(argv);   // may restart once with OMP_WAIT_POLICY set (threading.H)
     try
     {
         args.printBanner(std::cout);
