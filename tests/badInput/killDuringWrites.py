@@ -4,9 +4,9 @@
     /usr/bin/python3 killDuringWrites.py <caseDir> <kills> <maxLaunches>
 
 Each launch continues the case (startFrom latestTime); as soon as a temporary of a write
-appears in the case folder (<time>.tmp/, <case>.pvd.tmp.<pid>) the solver is killed after
-a random delay of 0 to 4 ms, so the kills land in the middle of the VTK write, the
-uniform/time write, the renames or the .pvd update. A kill counts when a temporary
+appears in the case folder (<time>.tmp.<pid>/, <case>.pvd.tmp.<pid>) the solver is killed
+after a random delay of 0 to 100 ms (a write of this case, fsync included, takes tens of ms), so the
+kills land in the VTK write, the uniform/time write, the renames or the .pvd update. A kill counts when a temporary
 still existed at that instant. Every fourth launch is instead killed at a random moment
 of its first second. Stops after <kills> counted kills; fails if <maxLaunches> launches
 do not give them."""
@@ -42,7 +42,7 @@ def main():
             deadline = time.monotonic() + 20
             while not writing() and p.poll() is None and time.monotonic() < deadline:
                 time.sleep(0.00005)
-            time.sleep(random.uniform(0.0, 0.004))
+            time.sleep(random.uniform(0.0, 0.1))
         hit = writing()
         if p.poll() is not None:
             sys.exit(f"killDuringWrites.py: launch {launch}: sphWaveFoam ended by itself (status {p.returncode})")
