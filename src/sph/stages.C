@@ -1,5 +1,6 @@
 #include "stage.H"
 
+#include "stages/dampingZone.H"
 #include "stages/uniformBodyForce.H"
 
 namespace swf {
@@ -24,6 +25,9 @@ StageRegistry& stageRegistry()
         reg.add("uniformBodyForce", [](const std::string& name, const Dictionary& d, const SphSolver&) {
             return std::unique_ptr<Stage>(std::make_unique<UniformBodyForce>(name, d));
         }, "a body force per unit mass on the fluid (afterForces)");
+        reg.add("dampingZone", [](const std::string& name, const Dictionary& d, const SphSolver&) {
+            return std::unique_ptr<Stage>(std::make_unique<DampingZone>(name, DampingZoneParameters::read(d)));
+        }, "relaxes the fluid's velocity to zero over a length (afterCorrector; Altomare et al. 2017)");
         return reg;
     }();
     return r;
