@@ -22,6 +22,7 @@ double segmentDistance(double px, double pz, double ax, double az, double bx, do
 
 BodyGapSampler makeSampler(const std::string& name, const Dictionary& d, const SphSolver& solver)
 {
+    d.checkKeys({"type", "body", "sampleInterval", "bandWidth", "nBands", "stillWaterLevel", "searchDistance"});
     const ParticleSet& P = solver.particles();
     const std::string body = d.get<std::string>("body");
     const int bodyId = P.bodyIndex(body);
@@ -33,7 +34,7 @@ BodyGapSampler makeSampler(const std::string& name, const Dictionary& d, const S
         d.error("body", "no body '" + body + "' in the particles" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
                             " Bodies of blockParticlesDict:" + (known.empty() ? std::string(" none") : known));
     }
-    const double level = d.getOrDefault<double>("stillWaterLevel", solver.properties().stillWaterLevel);
+    const double level = readHeight(d, "stillWaterLevel", solver.properties().stillWaterLevel, TankExtent::of(P));
     const double width = d.getOrDefault<double>("bandWidth", 3.0);
     const double search = d.getOrDefault<double>("searchDistance", 10.0);
     if (!(width > 0)) d.error("bandWidth", "must be positive (in units of dx; 3 is three rows)");
@@ -135,19 +136,21 @@ BodyGapSampler::Sample BodyGapSampler::sample(const ParticleSet& P) const
 BodyGap::BodyGap(const std::string& name, const Dictionary& d, const RunTime& runTime, const SphSolver& solver)
     : FunctionObject(name, runTime),
       sampler_(makeSampler(name, d, solver)),
-      sampleInterval_(d.getOrDefault<double>("sampleInterval", 0.0)),
+      body_(d.get<std::string>("body")),
+      sampleInterval_(readSampleInterval(d, runTime, solver.stableDeltaT())),
       dx_(solver.particles().dx),
       gapMin_(std::size_t(sampler_.nBands()), inf),
       gapMax_(std::size_t(sampler_.nBands()), -inf)
 {
-    if (sampleInterval_ < 0) d.error("sampleInterval", "must not be negative");
-    d.checkKeys({"type"});
+}
 
-    std::filesystem::create_directories(outputDir());
+void BodyGap::start(const SphSolver& solver, const RunTime& runTime)
+{
+    createOutputDir(outputDir(), "bodyGap " + name());
     out_.open(outputDir() / "bodyGap.dat");
-    if (!out_) fatal("bodyGap " + name + ": cannot write " + (outputDir() / "bodyGap.dat").string());
+    if (!out_) fatal("bodyGap " + name() + ": cannot write " + (outputDir() / "bodyGap.dat").string());
     const int n = sampler_.nBands();
-    out_ << std::setprecision(6) << "# Gap between body '" << d.get<std::string>("body")
+    out_ << std::setprecision(6) << "# Gap between body '" << body_
          << "' and the fluid by depth band: gap = min over the band's fluid particles of (distance to the body's "
             "particle lattice - dx) [m], dx = " << dx_ << " m (0 at rest, dx with one row of water missing); "
             "excursion = mean x - x0 of the body particles resting in the band [m]\n";

@@ -66,11 +66,13 @@ class BodyGap : public FunctionObject
 public:
     BodyGap(const std::string& name, const Dictionary& dict, const RunTime& runTime, const SphSolver& solver);
 
+    void start(const SphSolver& solver, const RunTime& runTime) override;
     void execute(const SphSolver& solver, const RunTime& runTime) override;
     void end() override;
 
 private:
     BodyGapSampler sampler_;
+    std::string body_;
     double sampleInterval_ = 0, nextSample_ = 0, dx_ = 0;
     std::vector<double> gapMin_, gapMax_;
     std::ofstream out_;
