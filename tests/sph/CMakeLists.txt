@@ -2,6 +2,8 @@ swf_add_test(testSph
   SOURCES testKernel.C testEquationOfState.C testGradientCorrection.C testDensityFilter.C
           testFreeSurface.C testShifting.C testSphSchemes.C testFlapWavemaker.C
           testGradientFactors.C testForces.C testTimeIntegration.C testStages.C
+          testAdamiWall.C testArtificialViscosity.C testWallDensityClamp.C testMassRule.C
+          testWendlandForces.C testDensityDiffusion.C
   LIBS swfSph)
 
 # tests/CMakeLists.txt does not list blockParticles among its folders (yet): add the

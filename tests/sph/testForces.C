@@ -4,14 +4,19 @@
 // pair's gradient (the pass applies L_i to the sums instead) and without it, with and
 // without Fourtakas density diffusion (which takes the uncorrected gradient), on a
 // disordered block with wall rows (boundary particles: continuity only, no correction).
+// The reference takes nothing from the code but the kernel: V_j = 1 / sum_k W_jk is
+// summed here, and the diffusion is built from its inputs (delta, h, c0, rho0, g, gamma),
+// while the pass gets the diffusion as SphSolver configures it from system/sphSchemes.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "densityDiffusion.H"
+#include "dictionary.H"
 #include "kernel.H"
 #include "pairPasses.H"
+#include "sphSolver.H"
 #include "sphTestTools.H"
 #include "viscosity.H"
 
@@ -21,6 +26,10 @@ using namespace swf::test;
 namespace {
 
 constexpr double dx = 0.01, nu = 1e-6, gz = -9.81;
+// Density diffusion of the block: c0 = 40 m/s, delta 0.1 (physics.md eq. 4 and
+// densityDiffusion.H); the block's density waves make it a sizeable part of drho/dt
+// (checked below), and it must not go through L_i.
+constexpr double rho0 = 1000, c0 = 40, gammaEos = 7, delta = 0.1, h = 1.33 * dx;
 
 ParticleSet movingBlock()
 {
@@ -43,11 +52,38 @@ struct Rates
     std::size_t corrected = 0;    // fluid particles whose L differs from the identity
 };
 
+// Fourtakas et al.'s term for the pair (i, j) from physics: 2 delta h c0 V_j [(rho_i - rho_j)
+// - (rho_i - rho_j)^H] F_ij, (rho_i - rho_j)^H = rho0 [(1 + rho0 g (z_j - z_i)/B)^(1/gamma) - 1],
+// B = rho0 c0^2 / gamma. `bound` gets what the code's second-order expansion of the power
+// may differ by: the third-order term, (1/gamma)(1 - 1/gamma)(2 - 1/gamma)/6 rho0 |x|^3.
+double fourtakasPairTerm(double rhoI, double rhoJ, double zi, double zj, double Vj, double F, double& bound)
+{
+    const double B = rho0 * c0 * c0 / gammaEos, a = 1 / gammaEos;
+    const double x = rho0 * -gz * (zj - zi) / B;
+    const double hydrostatic = rho0 * (std::pow(1 + x, a) - 1);
+    const double coefficient = 2 * delta * h * c0;
+    bound += std::abs(coefficient * Vj * F) * 1.01 * a * (1 - a) * (2 - a) / 6 * rho0 * std::abs(x * x * x);
+    return coefficient * Vj * (rhoI - rhoJ - hydrostatic) * F;
+}
+
+// V_j = 1 / sum_k W_jk over every particle, self included (physics.md eq. 14).
+std::vector<double> volumes(const ParticleSet& P, const QuinticKernel& kernel)
+{
+    std::vector<double> V(P.size());
+    for (std::size_t j = 0; j < P.size(); ++j)
+    {
+        double s = 0;
+        for (std::size_t k = 0; k < P.size(); ++k) s += kernel.W(std::hypot(P.x[j] - P.x[k], P.z[j] - P.z[k]));
+        V[j] = 1 / s;
+    }
+    return V;
+}
+
 template<class Correction, class Diffusion = NoDensityDiffusion>
 void expectEqualToThePairSums(const Correction& correction, bool corrected, const Diffusion& diffusion = {})
 {
     ParticleSet P = movingBlock();
-    const QuinticKernel kernel(1.33 * dx);
+    const QuinticKernel kernel(h);
     Neighbourhood nb;
     nb.build(P, kernel.support());
     pairPasses::kernelSums<QuinticKernel, NoDensityFilter, CachedGradientFactors>(kernel, nb.nl, P, nb.f);
@@ -57,7 +93,9 @@ void expectEqualToThePairSums(const Correction& correction, bool corrected, cons
 
     // The reference, pair by pair.
     const double support = kernel.support();
+    const std::vector<double> V = volumes(P, kernel);
     Rates ref;
+    std::vector<double> diffusionBound(P.size(), 0.0);
     double scaleA = 0, scaleRho = 0;
     for (std::size_t i = 0; i < P.size(); ++i)
     {
@@ -70,7 +108,7 @@ void expectEqualToThePairSums(const Correction& correction, bool corrected, cons
             {
                 const double ex = P.x[i] - P.x[j], ez = P.z[i] - P.z[j], r = std::hypot(ex, ez);
                 if (j == i || r >= support) continue;
-                const double s = -nb.f.V[j] * kernel.gradFactor(r);
+                const double s = -V[j] * kernel.gradFactor(r);
                 Mxx += s * ex * ex;
                 Mxz += s * ex * ez;
                 Mzz += s * ez * ez;
@@ -95,8 +133,7 @@ void expectEqualToThePairSums(const Correction& correction, bool corrected, cons
             dRho += P.mass[j] * (du * gx + dw * gzc);
             if constexpr (Diffusion::enabled)
                 if (fluid && P.type[j] == std::uint8_t(ParticleType::fluid))
-                    dRho += diffusion.coefficient * nb.f.V[j] *
-                            (P.rho[i] - P.rho[j] - diffusion.hydrostatic(P.z[j] - P.z[i])) * F;
+                    dRho += fourtakasPairTerm(P.rho[i], P.rho[j], P.z[i], P.z[j], V[j], F, diffusionBound[i]);
             const double Pi = -16 * nu / (P.rho[i] + P.rho[j]) * (du * ex + dw * ez) / (r * r + eta2);
             const double coef =
                 P.mass[j] * (P.p[i] / (P.rho[i] * P.rho[i]) + P.p[j] / (P.rho[j] * P.rho[j]) + Pi);
@@ -115,7 +152,7 @@ void expectEqualToThePairSums(const Correction& correction, bool corrected, cons
 
     for (std::size_t i = 0; i < P.size(); ++i)
     {
-        EXPECT_NEAR(nb.f.drhodt[i], ref.drhodt[i], 1e-10 * scaleRho) << "particle " << i;
+        EXPECT_NEAR(nb.f.drhodt[i], ref.drhodt[i], 1e-10 * scaleRho + diffusionBound[i]) << "particle " << i;
         EXPECT_NEAR(nb.f.ax[i], ref.ax[i], 1e-10 * scaleA) << "particle " << i;
         EXPECT_NEAR(nb.f.az[i], ref.az[i], 1e-10 * scaleA) << "particle " << i;
     }
@@ -132,23 +169,39 @@ TEST(Forces, equalThePairSumsWithCorrection)
     expectEqualToThePairSums(correction, true);
 }
 
-// Diffusion for c0 = 40 m/s, delta 0.1; the block's density waves make it a sizeable part
-// of drho/dt (checked below), and it must not go through L_i.
-FourtakasDensityDiffusion diffusionForTheBlock()
+// The diffusion as SphSolver sets it up from system/sphSchemes, for the block's dx, c0
+// and g.
+template<class Diffusion>
+Diffusion diffusionFromTheSolver(const std::string& type)
 {
-    FourtakasDensityDiffusion d;
-    const double c0 = 40, gamma = 7, B = 1000 * c0 * c0 / gamma;
-    d.coefficient = 2 * d.delta * 1.33 * dx * c0;
-    d.gOverB = 1000 * 9.81 / B;
-    d.invGamma = 1 / gamma;
-    return d;
+    ParticleSet P = movingBlock();
+    const SphSchemes schemes = SphSchemes::read(Dictionary::parse(
+        "kernel quintic;\nsmoothingLengthRatio 1.33;\n"
+        "soundSpeed { reference flowSpeed; speed 4; coefficient 10; }\n"
+        "densityDiffusion { type " + type + "; delta 0.1; }\n",
+        "system/sphSchemes"));
+    PhysicalProperties props;
+    props.rho0 = rho0;
+    props.gz = gz;
+    const SphSolver solver(P, schemes, props, std::vector<std::unique_ptr<BodyMotion>>{});
+    EXPECT_DOUBLE_EQ(solver.c0(), c0);
+    return std::get<Diffusion>(solver.schemes().densityDiffusion);
 }
+
+FourtakasDensityDiffusion diffusionForTheBlock() { return diffusionFromTheSolver<FourtakasDensityDiffusion>("fourtakas"); }
 
 TEST(Forces, equalThePairSumsWithCorrectionAndDiffusion)
 {
     BonetLokCorrection correction;
     correction.minNeighbours = 30;
     expectEqualToThePairSums(correction, true, diffusionForTheBlock());
+}
+
+TEST(Forces, deltaSphCoefficientIsDeltaHC0)
+{
+    // Antuono et al.'s D_i = delta h c0 sum_j ... (densityDiffusion.H): half Fourtakas'.
+    const auto d = diffusionFromTheSolver<AntuonoDensityDiffusion>("antuono");
+    EXPECT_NEAR(d.coefficient, delta * h * c0, 1e-12 * delta * h * c0);
 }
 
 TEST(Forces, diffusionChangesTheContinuityRate)
