@@ -1,5 +1,7 @@
 #include "surfaceElevation.H"
 
+#include <variant>
+
 #include <cmath>
 #include <limits>
 
@@ -61,6 +63,25 @@ std::vector<double> SurfaceElevation::elevations(const ParticleSet& P, const std
     for (std::size_t g = 0; g < xGauges.size(); ++g)
         if (const auto z = surfaceHeight(P, xGauges[g])) eta[g] = *z - stillWaterLevel_;
     return eta;
+}
+
+double SurfaceElevation::transfer(double k) const
+{
+    // int_{-s}^{s} W(|x|) cos(k x) dx / int W(|x|) dx by the midpoint rule (2,000 points
+    // over the support: exact to 1e-7 for these smooth kernels).
+    return std::visit([&](const auto& kernel) {
+        const double s = kernel.support();
+        constexpr int n = 2000;
+        double num = 0, den = 0;
+        for (int i = 0; i < n; ++i)
+        {
+            const double x = (i + 0.5) * s / n;
+            const double w = kernel.W(x);
+            num += w * std::cos(k * x);
+            den += w;
+        }
+        return num / den;
+    }, kernel_);
 }
 
 } // namespace swf

@@ -9,6 +9,15 @@
 //
 // c is sampled from above the highest fluid particle downwards in steps of dx/4 and
 // the crossing is interpolated linearly. A gauge with no fluid under it has no value.
+//
+// The contour is the surface smoothed along x by the kernel: for a small wave
+// eta = a cos(k x), linearising c about the still surface gives the contour
+//   z* - d = G(k) a cos(k x),   G(k) = int W(|x|, 0) cos(k x) dx / int W(|x|, 0) dx,
+// the transfer function of the kernel's slice through the surface (transfer()). The
+// gauge reads a wave of wavenumber k G(k) times too low: 0.9645 at lambda/25, 0.986 at
+// lambda/40, 0.991 at lambda/50 for Wendland C2 with h = 2 dx (the quintic with
+// h = 1.33 dx: 0.972, 0.989, 0.993); dividing by G(k) undoes it
+// (tests/functionObjects/testAiryGauge.C).
 
 #include <optional>
 #include <vector>
@@ -30,6 +39,9 @@ public:
     std::vector<double> elevations(const ParticleSet& particles, const std::vector<double>& xGauges) const;
 
     double stillWaterLevel() const { return stillWaterLevel_; }
+
+    // G(k): the factor by which the gauge reads the amplitude of a wave of wavenumber k.
+    double transfer(double k) const;
 
 private:
     KernelChoice kernel_;

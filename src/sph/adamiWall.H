@@ -72,7 +72,7 @@ void extrapolateWallPressure(const Kernel& kernel, const NeighbourList& nl, Part
         throw std::logic_error("extrapolateWallPressure: SphFields has no ghost velocities (resize it for Adami walls)");
     f.isFluid.resize(n);
     for (std::size_t i = 0; i < n; ++i) f.isFluid[i] = P.type[i] == std::uint8_t(ParticleType::fluid) ? 1.0 : 0.0;
-    thread_local std::vector<double> sums;
+    std::vector<double>& sums = f.passSums;     // kept between steps: no allocation per step
     sums.resize(6 * n);
     const AdamiWallSums adami{P.p.data(), P.rho.data(), P.u.data(), P.w.data(), f.isFluid.data(), sums.data()};
     forEachNeighbourhood(nl, n, [&](ParticleNeighbours& nb) {

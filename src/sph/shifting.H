@@ -119,7 +119,7 @@ void shiftParticlesDeltaPlus(const Kernel& kernel, const NeighbourList& nl, Part
                              double scale, double surfaceNeighbours)
 {
     const std::size_t n = P.size();
-    thread_local std::vector<double> sums;
+    std::vector<double>& sums = f.passSums;     // kept between steps: no allocation per step
     sums.resize(4 * n);
     const DeltaPlusShiftingTerm shifting{f.V.data(), 1.0 / kernel.W(dx), 0.2, sums.data()};
     forEachNeighbourhood(nl, n, [&](ParticleNeighbours& nb) {
