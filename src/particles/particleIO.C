@@ -178,6 +178,9 @@ public:
             if (k != std::string::npos)
                 while (++k < xml.size() && std::isspace(static_cast<unsigned char>(xml[k]))) {}
             dataStart_ = k >= xml.size() ? std::size_t(size) : k + 1;
+            const std::size_t tagEnd = xml.find('>', appended);
+            base64_ = xml.substr(appended, tagEnd == std::string::npos ? std::string::npos : tagEnd - appended)
+                          .find("encoding=\"base64\"") != std::string::npos;
             xml.resize(appended);
         }
         xml_ = std::move(xml);
@@ -211,6 +214,10 @@ public:
                 if (!(n >= 0 && n <= (std::string(count) == "NumberOfComponents" ? 64 : most)))
                     damaged(std::string("it states ") + count + "=\"" + countText(n) + "\"");
         if (dataStart_ == 0) return;
+        // Base64-encoded appended data (VTK's default outside this suite) carries its block
+        // headers encoded too: VTK decodes them into what the XML's counts allow, so only
+        // the raw headers are checked here.
+        if (base64_) return;
         const bool compressed = xml_.find("compressor=") != std::string::npos;
         const int width = xml_.find("header_type=\"UInt64\"") != std::string::npos ? 8 : 4;
         swap_ = (xml_.find("byte_order=\"BigEndian\"") != std::string::npos) == (std::endian::native == std::endian::little);
@@ -226,8 +233,10 @@ public:
                 continue;
             }
             const std::uint64_t blocks = header(width), blockSize = header(width), lastSize = header(width);
-            // VTK divides by the block size.
-            if (blockSize == 0 || lastSize > blockSize) damaged("an array states a block size of 0 or below its last block's");
+            // VTK divides by the block size when there are blocks (an empty array has none
+            // and VTK writes its block size as 0).
+            if ((blocks > 0 && blockSize == 0) || lastSize > blockSize)
+                damaged("an array states a block size of 0 or below its last block's");
             if (double(blocks) * width > double(size_) - at) damaged("an array states more blocks than the file holds");
             double stored = 0;
             for (std::uint64_t b = 0; b < blocks; ++b) stored += double(header(width));
@@ -245,6 +254,7 @@ private:
     std::ifstream in_;
     std::string xml_;
     std::size_t dataStart_ = 0;
+    bool base64_ = false;
     bool swap_ = false;
 
     [[noreturn]] void damaged(const std::string& why) const

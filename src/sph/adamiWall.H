@@ -75,11 +75,13 @@ void extrapolateWallPressure(const Kernel& kernel, const NeighbourList& nl, Part
     std::vector<double>& sums = f.passSums;     // kept between steps: no allocation per step
     sums.resize(6 * n);
     const AdamiWallSums adami{P.p.data(), P.rho.data(), P.u.data(), P.w.data(), f.isFluid.data(), sums.data()};
-    forEachNeighbourhood(nl, n, [&](ParticleNeighbours& nb) {
-        if (P.type[nb.i] == std::uint8_t(ParticleType::fluid)) return;
-        nb.evaluate<KernelValues::value>(kernel, P.x.data(), P.z.data());
-        sumPairs<false>(nb, P.x.data(), P.z.data(), IdentityCorrection{}, adami);
-    });
+    forEachNeighbourhood(
+        nl, n,
+        [&](ParticleNeighbours& nb) {
+            nb.evaluate<KernelValues::value>(kernel, P.x.data(), P.z.data());
+            sumPairs<false>(nb, P.x.data(), P.z.data(), IdentityCorrection{}, adami);
+        },
+        [&](std::size_t i) { return P.type[i] != std::uint8_t(ParticleType::fluid); });
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {

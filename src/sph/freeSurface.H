@@ -66,15 +66,13 @@ void correctFreeSurfaceVelocity(const Kernel& kernel, const NeighbourList& nl, P
 {
     const std::size_t n = P.size();
     const FreeSurfaceVelocityTerm dv{P.u.data(), P.w.data(), f.V.data(), f.scratchX.data(), f.scratchZ.data()};
-    forEachNeighbourhood(nl, n, [&](ParticleNeighbours& nb) {
-        if (!f.freeSurface[nb.i])
-        {
-            f.scratchX[nb.i] = f.scratchZ[nb.i] = 0;
-            return;
-        }
-        nb.evaluate<KernelValues::value>(kernel, P.x.data(), P.z.data());
-        sumPairs<true>(nb, P.x.data(), P.z.data(), IdentityCorrection{}, dv);
-    });
+    forEachNeighbourhood(
+        nl, n,
+        [&](ParticleNeighbours& nb) {
+            nb.evaluate<KernelValues::value>(kernel, P.x.data(), P.z.data());
+            sumPairs<true>(nb, P.x.data(), P.z.data(), IdentityCorrection{}, dv);
+        },
+        [&](std::size_t i) { return f.freeSurface[i] != 0; });
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
         if (f.freeSurface[i])

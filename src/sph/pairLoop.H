@@ -189,16 +189,24 @@ inline void sumPairs(const ParticleNeighbours& nb, const double* __restrict x, c
     }(std::make_index_sequence<sizeof...(Terms)>{});
 }
 
-// The driver: body(nb) for every particle, with its neighbours decoded into nb.
-template<class Policy = OpenMPStatic, class Body>
-void forEachNeighbourhood(const NeighbourList& nl, std::size_t n, Body&& body)
+// The driver: body(nb) for every particle i with selected(i), its neighbours decoded
+// into nb; the others are not decoded (a pass over a few particles pays for those only).
+template<class Policy = OpenMPStatic, class Body, class Selected>
+void forEachNeighbourhood(const NeighbourList& nl, std::size_t n, Body&& body, Selected&& selected)
 {
     Policy::forEach(n, [&](std::size_t i) {
+        if (!selected(i)) return;
         ParticleNeighbours nb;
         nb.i = i;
         nb.count = nl.gather(i, nb.js);
         body(nb);
     });
+}
+
+template<class Policy = OpenMPStatic, class Body>
+void forEachNeighbourhood(const NeighbourList& nl, std::size_t n, Body&& body)
+{
+    forEachNeighbourhood<Policy>(nl, n, std::forward<Body>(body), [](std::size_t) { return true; });
 }
 
 } // namespace swf

@@ -83,11 +83,13 @@ std::vector<CorrectionMatrix> correctionMatrices(const Kernel& kernel, const Bon
     std::vector<CorrectionMatrix> L(P.size());
     const CorrectionMoments moments{correction, f.V.data(), f.N.data()};
     const StoreCorrection store{L.data()};
-    forEachNeighbourhood(nl, P.size(), [&](ParticleNeighbours& nb) {
-        if (P.type[nb.i] != std::uint8_t(ParticleType::fluid)) return;
-        nb.evaluate<KernelValues::gradient>(kernel, P.x.data(), P.z.data());
-        sumPairs<false>(nb, P.x.data(), P.z.data(), moments, store);
-    });
+    forEachNeighbourhood(
+        nl, P.size(),
+        [&](ParticleNeighbours& nb) {
+            nb.evaluate<KernelValues::gradient>(kernel, P.x.data(), P.z.data());
+            sumPairs<false>(nb, P.x.data(), P.z.data(), moments, store);
+        },
+        [&](std::size_t i) { return P.type[i] == std::uint8_t(ParticleType::fluid); });
     return L;
 }
 
@@ -148,14 +150,15 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
                                                     z,               f.isFluid.data(), f.gradRhoX.data(),
                                                     f.gradRhoZ.data(), f.drhodt.data()};
 
+    if (!boundaryContinuity)
+    {
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+            if (P.type[i] != std::uint8_t(ParticleType::fluid)) f.drhodt[i] = f.ax[i] = f.az[i] = 0.0;
+    }
     forEachNeighbourhood(nl, n, [&](ParticleNeighbours& nb) {
         const std::size_t i = nb.i;
         const bool fluid = P.type[i] == std::uint8_t(ParticleType::fluid);
-        if (!fluid && !boundaryContinuity)
-        {
-            f.drhodt[i] = f.ax[i] = f.az[i] = 0.0;
-            return;
-        }
         if constexpr (GradientFactors::cached) nb.useCached(f.pairGradFactor.data() + nl.offset(i));
         else nb.evaluate<KernelValues::gradient>(kernel, x, z);
         if (fluid) sumPairs<false>(nb, x, z, moments, continuity, diffusive, momentum);
@@ -164,7 +167,7 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
             sumPairs<false>(nb, x, z, IdentityCorrection{}, boundaryContinuity_);
             f.ax[i] = f.az[i] = 0.0;
         }
-    });
+    }, [&](std::size_t i) { return boundaryContinuity || P.type[i] == std::uint8_t(ParticleType::fluid); });
 }
 
 } // namespace swf::pairPasses

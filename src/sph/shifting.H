@@ -62,23 +62,20 @@ inline void shiftParticles(const NeighbourList& nl, ParticleSet& P, SphFields& f
 {
     const std::size_t n = P.size();
     const ShiftingTerm shifting{support * support, beta * vMax * dt, f.scratchX.data(), f.scratchZ.data()};
-    forEachNeighbourhood(nl, n, [&](ParticleNeighbours& nb) {
-        const std::size_t i = nb.i;
-        const bool shift = P.type[i] == std::uint8_t(ParticleType::fluid) &&
-                           (shiftFreeSurface || (!f.freeSurface[i] && double(f.N[i]) >= minNeighbours));
-        if (!shift)
-        {
-            f.scratchX[i] = f.scratchZ[i] = 0;
-            return;
-        }
-        sumPairs<true>(nb, P.x.data(), P.z.data(), IdentityCorrection{}, shifting);
-    });
+    const auto shifted = [&](std::size_t i) {
+        return P.type[i] == std::uint8_t(ParticleType::fluid) &&
+               (shiftFreeSurface || (!f.freeSurface[i] && double(f.N[i]) >= minNeighbours));
+    };
+    forEachNeighbourhood(
+        nl, n, [&](ParticleNeighbours& nb) { sumPairs<true>(nb, P.x.data(), P.z.data(), IdentityCorrection{}, shifting); },
+        shifted);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
-    {
-        P.x[i] += f.scratchX[i];
-        P.z[i] += f.scratchZ[i];
-    }
+        if (shifted(i))
+        {
+            P.x[i] += f.scratchX[i];
+            P.z[i] += f.scratchZ[i];
+        }
 }
 
 // sum_j [1 + R (W/W(dx))^4] F r_ij V_j (the shift direction) and sum_j F r_ij V_j (the
@@ -122,11 +119,13 @@ void shiftParticlesDeltaPlus(const Kernel& kernel, const NeighbourList& nl, Part
     std::vector<double>& sums = f.passSums;     // kept between steps: no allocation per step
     sums.resize(4 * n);
     const DeltaPlusShiftingTerm shifting{f.V.data(), 1.0 / kernel.W(dx), 0.2, sums.data()};
-    forEachNeighbourhood(nl, n, [&](ParticleNeighbours& nb) {
-        if (P.type[nb.i] != std::uint8_t(ParticleType::fluid)) return;
-        nb.evaluate<KernelValues::valueAndGradient>(kernel, P.x.data(), P.z.data());
-        sumPairs<true>(nb, P.x.data(), P.z.data(), IdentityCorrection{}, shifting);
-    });
+    forEachNeighbourhood(
+        nl, n,
+        [&](ParticleNeighbours& nb) {
+            nb.evaluate<KernelValues::valueAndGradient>(kernel, P.x.data(), P.z.data());
+            sumPairs<true>(nb, P.x.data(), P.z.data(), IdentityCorrection{}, shifting);
+        },
+        [&](std::size_t i) { return P.type[i] == std::uint8_t(ParticleType::fluid); });
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {

@@ -77,10 +77,11 @@ const Registry<GradientCorrectionChoice(D)>& gradientCorrections()
             c.minDeterminant = sd.getOrDefault<double>("minDeterminant", 0.1);
             c.fullSupportFraction = sd.getOrDefault<double>("fullSupportFraction", 0.65);
             c.blendFraction = sd.getOrDefault<double>("blendFraction", 0.0);
-            if (!(c.fullSupportFraction > 0 && c.fullSupportFraction <= 1))
-                sd.error("fullSupportFraction", "must be in (0, 1] (a fraction of the largest neighbour count)");
-            if (!(c.blendFraction >= 0 && c.fullSupportFraction + c.blendFraction <= 1.5))
-                sd.error("blendFraction", "must be >= 0 and fullSupportFraction + blendFraction <= 1.5");
+            // Above 1 no particle qualifies: the correction is computed and never applied.
+            if (!(c.fullSupportFraction > 0 && c.fullSupportFraction <= 2))
+                sd.error("fullSupportFraction", "must be in (0, 2] (a fraction of the largest neighbour count)");
+            if (!(c.blendFraction >= 0 && c.blendFraction <= 1))
+                sd.error("blendFraction", "must be in [0, 1] (a fraction of the largest neighbour count)");
             return GradientCorrectionChoice{c};
         });
         reg.add("none", [](D) { return GradientCorrectionChoice{NoKernelGradientCorrection{}}; });

@@ -38,7 +38,7 @@ expectSpin default 0
 expectBanner default "nThreads : 2 (OMP_NUM_THREADS), wait policy passive (default of blockParticles; set OMP_WAIT_POLICY to change)"
 grep -qF "Case   : $work/case with space" "$work/default.out" || fail "default: the restart lost the arguments: $(grep '^Case' "$work/default.out")"
 [ "$(grep -c '^nThreads' "$work/default.out")" = 1 ] || fail "default: the banner was printed $(grep -c '^nThreads' "$work/default.out") times"
-grep -q "cannot open" "$work/default.err" || fail "default: blockParticles did not go on to read the case after the restart"
+grep -qE "cannot (open|find)" "$work/default.err" || fail "default: blockParticles did not go on to read the case after the restart"
 
 # The user's policy wins: no restart, the runtime keeps it, the banner names it.
 run active OMP_NUM_THREADS=2 OMP_WAIT_POLICY=active --
