@@ -106,7 +106,8 @@ private:
     std::uint32_t most_ = 0;
 };
 
-inline int NeighbourList::gather(std::size_t i, std::uint32_t* out) const
+// Inlined into the driver: it is called once per particle and pass.
+[[gnu::always_inline]] inline int NeighbourList::gather(std::size_t i, std::uint32_t* out) const
 {
     return wide_ ? decode(i, offsets16_.data(), out) : decode(i, offsets8_.data(), out);
 }

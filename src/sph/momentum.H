@@ -28,22 +28,29 @@ struct MomentumTerm
 
     struct Local
     {
-        const MomentumTerm& t;
+        Viscosity viscosity;
+        const double* __restrict pOverRho2;
+        const double* __restrict rho;
+        const double* __restrict m;
+        const double* __restrict uv;
+        const double* __restrict wv;
+        const double* __restrict c;
         double pI, rhoI, uvI, wvI, cI;
         void start(double* s) const { s[0] = s[1] = 0; }
         void pair(double* s, const Pair& p) const
         {
             const std::uint32_t j = p.j;
-            PairState st{(uvI - t.uv[j]) * p.ex + (wvI - t.wv[j]) * p.ez, p.r2, rhoI, t.rho[j], 0, 0};
-            if constexpr (Viscosity::needsSoundSpeed) { st.cI = cI; st.cJ = t.c[j]; }
-            const double coef = t.m[j] * (pI + t.pOverRho2[j] + t.viscosity.Pi(st));
+            PairState st{(uvI - uv[j]) * p.ex + (wvI - wv[j]) * p.ez, p.r2, rhoI, rho[j], 0, 0};
+            if constexpr (Viscosity::needsSoundSpeed) { st.cI = cI; st.cJ = c[j]; }
+            const double coef = m[j] * (pI + pOverRho2[j] + viscosity.Pi(st));
             s[0] -= coef * (p.F * p.ex);
             s[1] -= coef * (p.F * p.ez);
         }
     };
     Local at(std::size_t i) const
     {
-        return {*this, pOverRho2[i], rho[i], uv[i], wv[i], Viscosity::needsSoundSpeed ? c[i] : 0.0};
+        return {viscosity, pOverRho2, rho, m, uv, wv, c,
+                pOverRho2[i], rho[i], uv[i], wv[i], Viscosity::needsSoundSpeed ? c[i] : 0.0};
     }
     void finish(std::size_t i, const double* s, const CorrectionMatrix& L) const
     {

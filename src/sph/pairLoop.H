@@ -189,6 +189,57 @@ inline void sumPairs(const ParticleNeighbours& nb, const double* __restrict x, c
     }(std::make_index_sequence<sizeof...(Terms)>{});
 }
 
+// As sumPairs<true>, with the kernel evaluated inside the same vectorised loop (value and
+// gradient factor, r guarded as in evaluate()), F stored to `store` when it is not null:
+// the kernel-sum pass, which needs every pair's kernel and nothing decoded before.
+template<class Kernel, class Correction, class... Terms>
+inline void sumPairsEvaluating(const ParticleNeighbours& nb, const Kernel& kernel, const double* __restrict x,
+                               const double* __restrict z, double* __restrict store, const Correction& correction,
+                               const Terms&... terms)
+{
+    constexpr int N = detail::totalSums<Correction, Terms...>();
+    const std::size_t i = nb.i;
+    auto locals = std::make_tuple(correction.at(i), terms.at(i)...);
+    double s[N > 0 ? N : 1];
+    static constexpr auto off = detail::sumOffsets<Correction, Terms...>();
+    constexpr auto all = std::make_index_sequence<1 + sizeof...(Terms)>{};
+    detail::startAll(locals, s, off.data(), all);
+    const double xi = x[i], zi = z[i], rTiny = 1e-12 * kernel.h;
+    const std::uint32_t* __restrict js = nb.js;
+    const int count = nb.count;
+    if (store)
+    {
+#pragma omp simd reduction(+ : s[:N])
+        for (int k = 0; k < count; ++k)
+        {
+            const std::uint32_t j = js[k];
+            const double ex = xi - x[j], ez = zi - z[j];
+            const double r2 = ex * ex + ez * ez;
+            double w, f;
+            kernel.evaluate(std::sqrt(r2) + rTiny, w, f);
+            store[k] = f;
+            detail::pairAll(locals, s, off.data(), Pair{j, ex, ez, r2, w, f}, all);
+        }
+    }
+    else
+    {
+#pragma omp simd reduction(+ : s[:N])
+        for (int k = 0; k < count; ++k)
+        {
+            const std::uint32_t j = js[k];
+            const double ex = xi - x[j], ez = zi - z[j];
+            const double r2 = ex * ex + ez * ez;
+            double w, f;
+            kernel.evaluate(std::sqrt(r2) + rTiny, w, f);
+            detail::pairAll(locals, s, off.data(), Pair{j, ex, ez, r2, w, f}, all);
+        }
+    }
+    const CorrectionMatrix L = correction.finish(i, s);
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+        (terms.finish(i, s + off[I + 1], L), ...);
+    }(std::make_index_sequence<sizeof...(Terms)>{});
+}
+
 // The driver: body(nb) for every particle i with selected(i), its neighbours decoded
 // into nb; the others are not decoded (a pass over a few particles pays for those only).
 template<class Policy = OpenMPStatic, class Body, class Selected>

@@ -48,10 +48,10 @@ std::uint32_t kernelSums(const Kernel& kernel, const NeighbourList& nl, const Pa
                                           f.N.data()};
     const ShepardFilterTerm shepard{kernel.W(0.0), P.rho.data(), f.rhoFiltered.data()};
     forEachNeighbourhood(nl, P.size(), [&](ParticleNeighbours& nb) {
-        nb.evaluate<KernelValues::valueAndGradient>(kernel, x, z,
-                                                    GradientFactors::cached ? pairF + nl.offset(nb.i) : nullptr);
-        if constexpr (Filter::enabled) sumPairs<true>(nb, x, z, IdentityCorrection{}, numberDensity, shepard);
-        else sumPairs<true>(nb, x, z, IdentityCorrection{}, numberDensity);
+        double* store = GradientFactors::cached ? pairF + nl.offset(nb.i) : nullptr;
+        if constexpr (Filter::enabled)
+            sumPairsEvaluating(nb, kernel, x, z, store, IdentityCorrection{}, numberDensity, shepard);
+        else sumPairsEvaluating(nb, kernel, x, z, store, IdentityCorrection{}, numberDensity);
     });
     std::uint32_t nMax = 0;
 #pragma omp parallel for schedule(static) reduction(max : nMax)
