@@ -126,6 +126,8 @@ void SphSolver::runHook(StageHook hook, StepContext& step)
         if (s->hook() == hook) s->run(step);
 }
 
+namespace {
+
 // The shifting models as stages of the step.
 using ShiftingStageRegistry = Registry<std::function<void(StepContext&)>(SphSolver*)>;
 const ShiftingStageRegistry& shiftingStages()
@@ -156,6 +158,8 @@ const ShiftingStageRegistry& shiftingStages()
     }();
     return r;
 }
+
+} // namespace
 
 // The step of the paper (physics.md sec. 5), stage by stage; the hooks run the stages
 // of constant/sphModels. What a model that is off would do is not in the list.
