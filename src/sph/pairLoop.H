@@ -190,10 +190,11 @@ inline void sumPairs(const ParticleNeighbours& nb, const double* __restrict x, c
 }
 
 // As sumPairs<true>, with the kernel evaluated inside the same vectorised loop (value and
-// gradient factor, r guarded as in evaluate()), F stored to `store` when it is not null:
+// gradient factor, r guarded as in evaluate()), F stored to `store` when it is not null
+// (to nb's buffer otherwise):
 // the kernel-sum pass, which needs every pair's kernel and nothing decoded before.
 template<class Kernel, class Correction, class... Terms>
-inline void sumPairsEvaluating(const ParticleNeighbours& nb, const Kernel& kernel, const double* __restrict x,
+inline void sumPairsEvaluating(ParticleNeighbours& nb, const Kernel& kernel, const double* __restrict x,
                                const double* __restrict z, double* __restrict store, const Correction& correction,
                                const Terms&... terms)
 {
@@ -207,32 +208,18 @@ inline void sumPairsEvaluating(const ParticleNeighbours& nb, const Kernel& kerne
     const double xi = x[i], zi = z[i], rTiny = 1e-12 * kernel.h;
     const std::uint32_t* __restrict js = nb.js;
     const int count = nb.count;
-    if (store)
-    {
+    // F goes to the pair cache, or to the neighbourhood's own buffer when there is none.
+    double* __restrict Fout = store ? store : nb.Fbuffer;
 #pragma omp simd reduction(+ : s[:N])
-        for (int k = 0; k < count; ++k)
-        {
-            const std::uint32_t j = js[k];
-            const double ex = xi - x[j], ez = zi - z[j];
-            const double r2 = ex * ex + ez * ez;
-            double w, f;
-            kernel.evaluate(std::sqrt(r2) + rTiny, w, f);
-            store[k] = f;
-            detail::pairAll(locals, s, off.data(), Pair{j, ex, ez, r2, w, f}, all);
-        }
-    }
-    else
+    for (int k = 0; k < count; ++k)
     {
-#pragma omp simd reduction(+ : s[:N])
-        for (int k = 0; k < count; ++k)
-        {
-            const std::uint32_t j = js[k];
-            const double ex = xi - x[j], ez = zi - z[j];
-            const double r2 = ex * ex + ez * ez;
-            double w, f;
-            kernel.evaluate(std::sqrt(r2) + rTiny, w, f);
-            detail::pairAll(locals, s, off.data(), Pair{j, ex, ez, r2, w, f}, all);
-        }
+        const std::uint32_t j = js[k];
+        const double ex = xi - x[j], ez = zi - z[j];
+        const double r2 = ex * ex + ez * ez;
+        double w, f;
+        kernel.evaluate(std::sqrt(r2) + rTiny, w, f);
+        Fout[k] = f;
+        detail::pairAll(locals, s, off.data(), Pair{j, ex, ez, r2, w, f}, all);
     }
     const CorrectionMatrix L = correction.finish(i, s);
     [&]<std::size_t... I>(std::index_sequence<I...>) {

@@ -1,4 +1,5 @@
 #include "irregularAnalysis.H"
+#include "waveTank.H"
 
 #include <algorithm>
 #include <cmath>
@@ -98,13 +99,7 @@ TargetSpectrum readTargetSpectrum(const fs::path& file)
 IrregularTank readIrregularTank(const fs::path& caseDir)
 {
     IrregularTank w;
-    const Dictionary transport = Dictionary::readRequired(caseDir / "constant" / "transportProperties", "rho0");
-    w.rho = transport.get<double>("rho0");
-    if (!(w.rho > 0)) transport.error("rho0", "must be positive");
-    const Dictionary gd = Dictionary::readRequired(caseDir / "constant" / "g", "gravity");
-    const auto gv = gd.get<std::array<double, 3>>("value");
-    w.g = std::sqrt(gv[0] * gv[0] + gv[1] * gv[1] + gv[2] * gv[2]);
-    if (!(w.g > 0)) gd.error("value", "gravity must not be zero");
+    readDensityAndGravity(caseDir, w.rho, w.g);
 
     const fs::path file = caseDir / "constant" / "waveProperties";
     const Dictionary wp = Dictionary::readRequired(file, "the water depth (waterDepth)");

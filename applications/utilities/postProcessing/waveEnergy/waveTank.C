@@ -7,17 +7,22 @@
 
 namespace swf {
 
-WaveTank readWaveTank(const std::filesystem::path& caseDir)
+void readDensityAndGravity(const std::filesystem::path& caseDir, double& rho, double& g)
 {
-    WaveTank w;
     const Dictionary transport = Dictionary::readRequired(caseDir / "constant" / "transportProperties", "rho0");
-    w.rho = transport.get<double>("rho0");
-    if (!(w.rho > 0)) transport.error("rho0", "must be positive");
+    rho = transport.get<double>("rho0");
+    if (!(rho > 0)) transport.error("rho0", "must be positive");
 
     const Dictionary gd = Dictionary::readRequired(caseDir / "constant" / "g", "gravity");
     const auto gv = gd.get<std::array<double, 3>>("value");
-    w.g = std::sqrt(gv[0] * gv[0] + gv[1] * gv[1] + gv[2] * gv[2]);
-    if (!(w.g > 0)) gd.error("value", "gravity must not be zero");
+    g = std::sqrt(gv[0] * gv[0] + gv[1] * gv[1] + gv[2] * gv[2]);
+    if (!(g > 0)) gd.error("value", "gravity must not be zero");
+}
+
+WaveTank readWaveTank(const std::filesystem::path& caseDir)
+{
+    WaveTank w;
+    readDensityAndGravity(caseDir, w.rho, w.g);
 
     const Dictionary wp = Dictionary::readRequired(caseDir / "constant" / "waveProperties", "the wavemaker: depth, height, period");
     if (!wp.isDict("wavemaker")) fatal((caseDir / "constant" / "waveProperties").string() + ": no wavemaker { } dictionary");

@@ -35,4 +35,7 @@ struct WaveTank
 // Throws FatalError naming the file and keyword when something is missing or wrong.
 WaveTank readWaveTank(const std::filesystem::path& caseDir);
 
+// rho0 of constant/transportProperties and |g| of constant/g, checked (both analyses' start).
+void readDensityAndGravity(const std::filesystem::path& caseDir, double& rho, double& g);
+
 } // namespace swf
