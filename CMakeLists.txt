@@ -18,7 +18,12 @@ option(SWF_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
 # sqrt without errno: the pair loops call it per pair and errno forbids vectorising it.
-add_compile_options(-fno-math-errno)
+# No floating-point traps: the kernels' max(1 - q, 0) pieces are branches until GCC may
+# compute both sides, and with trapping math it may not (a product could trap), so the
+# kernel loops of src/sph/pairLoop.H stayed scalar: "control flow in loop" in
+# -fopt-info-vec-missed. Neither option changes a computed value; nothing here reads
+# the floating-point exception flags.
+add_compile_options(-fno-math-errno -fno-trapping-math)
 if(SWF_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -142,6 +142,34 @@ inline void pairAll(const Locals& l, double* s, const int* off, const Pair& p, s
     (std::get<I>(l).pair(s + off[I], p), ...);
 }
 
+// s[0..N) += the sums over the count pairs of `contribution(k, t)`, which adds pair k's
+// N contributions to t (zeroed). In two loops that GCC 12 vectorises: the contributions
+// of every pair, stored term by term, then one `omp simd` sum per term. A single loop
+// with an `omp simd reduction(+ : s[:N])` over the array stays scalar in GCC 12 (its
+// per-lane copies of s fix a vector length at which the double gathers have no vector
+// type), and so does the first loop under `omp simd`, which gives t per-lane copies too:
+// it is left to the auto-vectoriser (ivdep: c is this function's own). The order of the
+// sums is the vector lanes', then the lanes in turn.
+template<int N, class Contribution>
+inline void addPairSums(double* __restrict s, const int count, Contribution&& contribution)
+{
+    alignas(64) double c[N][NeighbourList::maxNeighbours];
+#pragma GCC ivdep
+    for (int k = 0; k < count; ++k)
+    {
+        double t[N] = {};
+        contribution(k, t);
+        for (int m = 0; m < N; ++m) c[m][k] = t[m];
+    }
+    for (int m = 0; m < N; ++m)
+    {
+        double sum = 0;
+#pragma omp simd reduction(+ : sum)
+        for (int k = 0; k < count; ++k) sum += c[m][k];
+        s[m] += sum;
+    }
+}
+
 } // namespace detail
 
 // Sums the terms over the neighbourhood of nb.i and finishes them. `Vectorised`: the
@@ -163,18 +191,12 @@ inline void sumPairs(const ParticleNeighbours& nb, const double* __restrict x, c
     const double* __restrict W = nb.W;
     const double* __restrict F = nb.F;
     const int count = nb.count;
-    // The loop body is written out twice, not shared through a lambda: the simd
-    // reduction must see the accumulators by name to give each lane its own.
     if constexpr (Vectorised && N > 0)
-    {
-#pragma omp simd reduction(+ : s[:N])
-        for (int k = 0; k < count; ++k)
-        {
+        detail::addPairSums<N>(s, count, [&](int k, double* t) {
             const std::uint32_t j = js[k];
             const double ex = xi - x[j], ez = zi - z[j];
-            detail::pairAll(locals, s, off.data(), Pair{j, ex, ez, ex * ex + ez * ez, W[k], F[k]}, all);
-        }
-    }
+            detail::pairAll(locals, t, off.data(), Pair{j, ex, ez, ex * ex + ez * ez, W[k], F[k]}, all);
+        });
     else
         for (int k = 0; k < count; ++k)
         {
@@ -190,12 +212,13 @@ inline void sumPairs(const ParticleNeighbours& nb, const double* __restrict x, c
 }
 
 // As sumPairs<true>, with the kernel evaluated inside the same vectorised loop (value and
-// gradient factor, r guarded as in evaluate()), F stored to `store` when it is not null
-// (to nb's buffer otherwise):
-// the kernel-sum pass, which needs every pair's kernel and nothing decoded before.
+// gradient factor, r guarded as in evaluate()), F stored to `Fout` (a pair cache's slice,
+// or nb.Fbuffer): the kernel-sum pass, which needs every pair's kernel and nothing
+// decoded before. Fout is the caller's, not chosen here: GCC 12 leaves the loop scalar
+// when the pointer it stores through is a conditional of this function.
 template<class Kernel, class Correction, class... Terms>
 inline void sumPairsEvaluating(ParticleNeighbours& nb, const Kernel& kernel, const double* __restrict x,
-                               const double* __restrict z, double* __restrict store, const Correction& correction,
+                               const double* __restrict z, double* __restrict Fout, const Correction& correction,
                                const Terms&... terms)
 {
     constexpr int N = detail::totalSums<Correction, Terms...>();
@@ -208,19 +231,15 @@ inline void sumPairsEvaluating(ParticleNeighbours& nb, const Kernel& kernel, con
     const double xi = x[i], zi = z[i], rTiny = 1e-12 * kernel.h;
     const std::uint32_t* __restrict js = nb.js;
     const int count = nb.count;
-    // F goes to the pair cache, or to the neighbourhood's own buffer when there is none.
-    double* __restrict Fout = store ? store : nb.Fbuffer;
-#pragma omp simd reduction(+ : s[:N])
-    for (int k = 0; k < count; ++k)
-    {
+    detail::addPairSums<N>(s, count, [&](int k, double* t) {
         const std::uint32_t j = js[k];
         const double ex = xi - x[j], ez = zi - z[j];
         const double r2 = ex * ex + ez * ez;
         double w, f;
         kernel.evaluate(std::sqrt(r2) + rTiny, w, f);
         Fout[k] = f;
-        detail::pairAll(locals, s, off.data(), Pair{j, ex, ez, r2, w, f}, all);
-    }
+        detail::pairAll(locals, t, off.data(), Pair{j, ex, ez, r2, w, f}, all);
+    });
     const CorrectionMatrix L = correction.finish(i, s);
     [&]<std::size_t... I>(std::index_sequence<I...>) {
         (terms.finish(i, s + off[I + 1], L), ...);

@@ -48,7 +48,8 @@ std::uint32_t kernelSums(const Kernel& kernel, const NeighbourList& nl, const Pa
                                           f.N.data()};
     const ShepardFilterTerm shepard{kernel.W(0.0), P.rho.data(), f.rhoFiltered.data()};
     forEachNeighbourhood(nl, P.size(), [&](ParticleNeighbours& nb) {
-        double* store = GradientFactors::cached ? pairF + nl.offset(nb.i) : nullptr;
+        // F to the pair cache, or to the neighbourhood's own buffer when there is none.
+        double* store = GradientFactors::cached ? pairF + nl.offset(nb.i) : nb.Fbuffer;
         if constexpr (Filter::enabled)
             sumPairsEvaluating(nb, kernel, x, z, store, IdentityCorrection{}, numberDensity, shepard);
         else sumPairsEvaluating(nb, kernel, x, z, store, IdentityCorrection{}, numberDensity);
