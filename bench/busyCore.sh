@@ -20,7 +20,9 @@
 #   REPEATS  runs of each configuration in each situation (medians: at least 5)
 #   -pin     run the busy loop on this core only (default: wherever the scheduler puts it)
 #   -config  a configuration of one's own instead of the four above (repeatable), e.g.
-#            -config "dynamic|OMP_NUM_THREADS=2 OMP_SCHEDULE=dynamic,64"
+#            -config "dynamic|OMP_NUM_THREADS=2 OMP_SCHEDULE=dynamic,64"; SWF_BIN=DIR in
+#            it runs DIR/sphWaveFoam instead (another build, in the same alternation):
+#            -config "old, 2|SWF_BIN=/path/old/build/bin OMP_NUM_THREADS=2"
 # Executables from $SWF_BUILD_DIR/bin (default build/bin); work in $SWF_BENCH_DIR
 # (default /tmp/swfBench).
 #------------------------------------------------------------------------------
@@ -86,8 +88,9 @@ for r in $(seq "$repeats"); do
     for situation in "as is" "one core busy"; do
         [ "$situation" = "as is" ] || startBusy
         for c in "${configs[@]}"; do
-            name="${c%%|*}"; vars="${c#*|}"
-            env $vars "$bin/sphWaveFoam" > log.sphWaveFoam 2>&1 || { echo "sphWaveFoam failed ($name):" >&2; tail log.sphWaveFoam >&2; exit 1; }
+            name="${c%%|*}"; vars="${c#*|}"; cbin="$bin"
+            for v in $vars; do case "$v" in SWF_BIN=*) cbin="${v#SWF_BIN=}" ;; esac; done
+            env $vars "$cbin/sphWaveFoam" > log.sphWaveFoam 2>&1 || { echo "sphWaveFoam failed ($name):" >&2; tail log.sphWaveFoam >&2; exit 1; }
             ms=$(awk '/^End:/ { for (i = 1; i <= NF; ++i) if ($i == "ms") print $(i - 1) }' log.sphWaveFoam)
             [ "$r" -gt 1 ] || grep -m1 "^nThreads" log.sphWaveFoam | sed "s/^/    $situation, $name: /"
             echo "$situation|$name|$ms" >> "$results"

@@ -27,7 +27,8 @@ ArgList::ArgList(std::string executable, std::string synopsis)
         ("case", po::value<std::string>()->value_name("dir"),
          "Case directory (default: the current directory)")
         ("threads", po::value<int>()->value_name("N"),
-         "OpenMP threads (default: OMP_NUM_THREADS, else one per core); wins over OMP_NUM_THREADS. "
+         "OpenMP threads (default: OMP_NUM_THREADS, else one per core, which sphWaveFoam lowers while another "
+         "process keeps a core busy); wins over OMP_NUM_THREADS. "
          "Threads sleep at barriers (OMP_WAIT_POLICY=passive) unless OMP_WAIT_POLICY or GOMP_SPINCOUNT is set")
         ("help", "Print this usage and exit");
 }

@@ -72,6 +72,16 @@ void setThreads(int n)
     threadsOption = true;
 }
 
+bool threadCountFixed() { return threadsOption || !environment("OMP_NUM_THREADS").empty(); }
+
+void useThreads(int n)
+{
+#ifdef _OPENMP
+    omp_set_num_threads(n);
+#endif
+    (void)n;
+}
+
 void applyThreadDefaults(char** argv)
 {
     application = baseName(argv && argv[0] ? argv[0] : "");

@@ -47,6 +47,13 @@ void applyThreadDefaults(char** argv);
 // Uses n threads for the parallel regions from now on (the -threads option); n >= 1.
 void setThreads(int n);
 
+// The user chose the thread count: -threads, or OMP_NUM_THREADS set (and not empty).
+// Otherwise the solver adapts it to the machine's load (adaptiveThreads.H).
+bool threadCountFixed();
+
+// Uses n threads from now on, as the solver's adaptation chose (not the user's choice).
+void useThreads(int n);
+
 // The thread count and wait policy in effect, and where each came from, e.g.
 //   "2 (OMP_NUM_THREADS), wait policy passive (default of the applications; set OMP_WAIT_POLICY to change)"
 std::string threadSummary();

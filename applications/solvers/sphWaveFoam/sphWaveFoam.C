@@ -13,10 +13,12 @@
 // With -parallel the tank is cut into slabs along x, one per MPI rank; rank 0 writes
 // the log and postProcessing/, every rank its piece of each time folder.
 
+#include <chrono>
 #include <csignal>
 #include <iostream>
 #include <memory>
 
+#include "adaptiveThreads.H"
 #include "argList.H"
 #include "communicator.H"
 #include "functionObjectList.H"
@@ -67,6 +69,13 @@ int main(int argc, char** argv)
             if (master) log.blowUp(b, 0);
             return 2;
         }
+        // Threads the user did not fix follow the machine's load (adaptiveThreads.H); a
+        // parallel run keeps its ranks x threads.
+        const bool adapt = !comm && !threadCountFixed() && threadCount() > 1;
+        AdaptiveThreads adaptive(adapt ? threadCount() : 1);
+        if (adapt)
+            std::cout << "Threads: adapted to the machine's load, 1 to " << threadCount()
+                      << " (fixed by -threads N or OMP_NUM_THREADS)\n\n";
         stepping = true;
         std::signal(SIGINT, requestStop);
         std::signal(SIGTERM, requestStop);
@@ -78,7 +87,16 @@ int main(int argc, char** argv)
             // predict to t + dt/2 with the wavemaker; the same with the density filter;
             // correct to t + dt; free-surface velocity correction; positions and the
             // wavemaker at t + dt; shifting. The log lists the stages of this case.
+            const auto stepStart = std::chrono::steady_clock::now();
             const double dt = solver->step(runTime);
+            if (adapt)
+            {
+                const long changes = adaptive.adoptions();
+                if (adaptive.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count()))
+                    useThreads(adaptive.threads());
+                if (adaptive.adoptions() != changes)
+                    std::cout << "Threads: " << adaptive.lastChange() << ", step " << runTime.timeIndex() + 1 << "\n";
+            }
             runTime.advance(dt);
 
             if (const BlowUp b = solver->check(); b.happened)
@@ -101,6 +119,7 @@ int main(int argc, char** argv)
         }
         functions.end();
         log.finish();
+        if (adapt) std::cout << "Threads: " << adaptive.summary() << "\n";
         return 0;
     }
     catch (const NothingToDo& e)
