@@ -9,7 +9,8 @@
 #   N, runtime default  GOMP_SPINCOUNT=300000 (libgomp's own default: spin ~ms, then sleep)
 #   N, spin 10000       GOMP_SPINCOUNT=10000 (a short spin, ~0.1 ms)
 #   N, spin 1000        GOMP_SPINCOUNT=1000 (~10 us)
-#   N, applications     no variable: the applications' default (OMP_WAIT_POLICY=passive)
+#   N, applications     OMP_NUM_THREADS=N: the applications' wait policy (OMP_WAIT_POLICY=passive)
+#   applications' default  no variable: sphWaveFoam's thread count adapted to the load
 # with N = nproc. Prints the median ms per step of each, its range and the run count.
 #
 #   bench/busyCore.sh CASE STEPS REPEATS [-pin CORE] [-config "NAME|VAR=VALUE ..."]...
@@ -78,7 +79,8 @@ sed -i "s/^endTime .*/endTime $(awk -v d="$dt" -v n="$steps" 'BEGIN { print d * 
          "$n, runtime default|OMP_NUM_THREADS=$n GOMP_SPINCOUNT=300000"
          "$n, spin 10000|OMP_NUM_THREADS=$n GOMP_SPINCOUNT=10000"
          "$n, spin 1000|OMP_NUM_THREADS=$n GOMP_SPINCOUNT=1000"
-         "$n, applications|OMP_NUM_THREADS=$n")
+         "$n, applications|OMP_NUM_THREADS=$n"
+         "applications' default (adaptive)|")
 
 echo "busyCore.sh: $(awk '/^Particles/ { print $2; exit }' log.calibrate) particles, $steps steps of dt = $dt s, $repeats repeats," \
      "$n cores ($(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')), busy loop ${pin:+pinned to core $pin}${pin:-unpinned}"
