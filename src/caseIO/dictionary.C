@@ -154,6 +154,14 @@ const Entry* Dictionary::findEntry(const std::string& keyword) const
     return found == index_.end() ? nullptr : &entries_[found->second];
 }
 
+std::vector<std::string> Dictionary::unaskedKeys() const
+{
+    std::vector<std::string> k;
+    for (const auto& e : entries_)
+        if (!asked_.count(e.keyword)) k.push_back(e.keyword);
+    return k;
+}
+
 std::vector<std::string> Dictionary::keys() const
 {
     std::vector<std::string> k;
@@ -202,14 +210,27 @@ std::string joined(const std::vector<std::string>& words)
     return s;
 }
 
+// A required keyword that is not there: where an entry of d that nothing has asked
+// for (`unasked`) is a near miss of it (within max(1, size/4) edits: a typo, not another
+// keyword), the error names that entry's file and line and suggests the fix.
+[[noreturn]] void missingKeyword(const Dictionary& d, const std::vector<std::string>& unasked,
+                                 const std::string& what, const std::string& keyword, int dictLine)
+{
+    const std::string near = nearestWord(keyword, unasked, std::max<std::size_t>(1, keyword.size() / 4));
+    const Entry* e = near.empty() ? nullptr : d.findEntry(near);
+    if (e)
+        fatalIn(e->file, e->line, what + " '" + keyword + "' is missing in " + describe(d) + "; '" + near
+                                      + "' here: did you mean '" + keyword + "'?");
+    fatalIn(d.fileName(), dictLine, what + " '" + keyword + "' is missing in " + describe(d));
+}
+
 } // namespace
 
 const Dictionary& Dictionary::subDict(const std::string& keyword) const
 {
     asked_.insert(keyword);
     const Entry* e = findEntry(keyword);
-    if (!e)
-        fatalIn(fileName_, startLine_, "sub-dictionary '" + keyword + "' is missing in " + describe(*this));
+    if (!e) missingKeyword(*this, unaskedKeys(), "sub-dictionary", keyword, startLine_);
     if (!e->isDict())
         fatalIn(e->file, e->line, "keyword '" + keyword + "': expected a sub-dictionary { ... }, found '"
                                       + joinTokens(e->tokens) + "'");
@@ -244,8 +265,7 @@ const Entry& Dictionary::valueEntry(const std::string& keyword, const char* what
 {
     asked_.insert(keyword);
     const Entry* e = findEntry(keyword);
-    if (!e)
-        fatalIn(fileName_, startLine_, "keyword '" + keyword + "' is missing in " + describe(*this));
+    if (!e) missingKeyword(*this, unaskedKeys(), "keyword", keyword, startLine_);
     if (e->isDict())
         fatalIn(e->file, e->line, "keyword '" + keyword + "': expected " + what + ", found a sub-dictionary { ... }");
     return *e;

@@ -106,6 +106,7 @@ public:
 
     // Keywords in file order, and the raw entries.
     std::vector<std::string> keys() const;
+    std::vector<std::string> unaskedKeys() const;   // entries no look-up has asked for yet
     const Entry* findEntry(const std::string& keyword) const;   // nullptr if absent
 
     // -- Checks -------------------------------------------------------------------

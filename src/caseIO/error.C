@@ -59,10 +59,11 @@ std::size_t editDistance(const std::string& a, const std::string& b)
 
 } // namespace
 
-std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates)
+std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates,
+                        std::size_t maxDistance)
 {
     // Beyond this a "did you mean" hint is more confusing than helpful.
-    const std::size_t maxDistance = std::max<std::size_t>(2, word.size() / 3);
+    if (maxDistance == 0) maxDistance = std::max<std::size_t>(2, word.size() / 3);
     std::string best;
     std::size_t bestDistance = maxDistance + 1;
     for (const auto& c : candidates)

@@ -25,7 +25,8 @@ public:
 std::string exceptionMessage(const std::exception& e);
 
 // The candidate closest to `word` by edit distance, or "" if none is reasonably close
-// (distance > max(2, word.size()/3)). Used for "did you mean" hints.
-std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates);
+// (distance > maxDistance; 0: max(2, word.size()/3)). Used for "did you mean" hints.
+std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates,
+                        std::size_t maxDistance = 0);
 
 } // namespace swf

@@ -353,6 +353,29 @@ TEST(DictionaryLookup, MissingKeywordNamesFileAndKeyword)
     EXPECT_CONTAINS(fatalMessage([&] { d.subDict("nope"); }), "nope");
 }
 
+// A required keyword misspelt: the error points at the misspelt entry and names the fix.
+TEST(DictionaryLookup, MissingKeywordFindsItsTypo)
+{
+    const Dictionary d = parse("waveModel regular;\nperiod 0.4;\nwaveHieght 0.025;\nflap { hingeHieght 0; }\n",
+                               "constant/waveProperties");
+    EXPECT_CONTAINS(fatalMessage([&] { d.get<double>("waveHeight"); }),
+                    "constant/waveProperties:3: keyword 'waveHeight' is missing in constant/waveProperties; "
+                    "'waveHieght' here: did you mean 'waveHeight'?");
+    EXPECT_CONTAINS(fatalMessage([&] { d.subDict("flap").get<double>("hingeHeight"); }),
+                    "constant/waveProperties:4: keyword 'hingeHeight' is missing in flap; 'hingeHieght' here");
+    // A keyword that was asked for is a keyword of its own, not a typo of the missing one.
+    EXPECT_CONTAINS(fatalMessage([&] { d.subDict("flapp"); }),
+                    "constant/waveProperties: sub-dictionary 'flapp' is missing in constant/waveProperties");
+    const Dictionary fresh = parse("piston { a 1; }\n", "constant/waveProperties");
+    EXPECT_CONTAINS(fatalMessage([&] { fresh.subDict("pistn"); }),
+                    "constant/waveProperties:1: sub-dictionary 'pistn' is missing in constant/waveProperties; "
+                    "'piston' here: did you mean 'pistn'?");
+    // Nothing near: the dictionary's own line, no suggestion.
+    const std::string far = fatalMessage([&] { d.get<double>("waterDepth"); });
+    EXPECT_CONTAINS(far, "constant/waveProperties: keyword 'waterDepth' is missing in constant/waveProperties");
+    EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
+}
+
 TEST(DictionaryLookup, WrongTypeNamesFileLineKeywordExpectedAndFound)
 {
     const Dictionary d = parse("a 1;\nkernel quintic;\nsub { x 1; }\nv (1 2);\n", "system/sphSchemes");
