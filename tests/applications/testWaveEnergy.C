@@ -250,6 +250,36 @@ std::string caseArg(const fs::path& dir) { return "-case '" + dir.string() + "' 
 
 } // namespace
 
+// A piston tank: the stroke from Biesel's transfer function, no flap stroke, and the
+// printed line names the piston (it named a flap for every paddle once).
+TEST(WaveEnergyApp, pistonTankTakesBieselsTransferFunction)
+{
+    const fs::path dir = freshCase("pistonTankProperties-" + std::to_string(::getpid()));
+    writeTankFiles(dir, depth, H, lambda);
+    std::ifstream in(dir / "constant" / "waveProperties");
+    std::string wp((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"type flap;", "type piston;"}, {"body flap;", "body piston;"}})
+        wp.replace(wp.find(from), from.size(), to);
+    writeText(dir / "constant" / "waveProperties", wp);
+    const WaveTank w = readWaveTank(dir);
+    const double kd = 2 * M_PI / lambda * depth;
+    const double biesel = 2 * (std::cosh(2 * kd) - 1) / (std::sinh(2 * kd) + 2 * kd);
+    EXPECT_EQ(w.paddle, "piston");
+    EXPECT_NEAR(w.pistonTransfer, biesel, 1e-12);
+    EXPECT_NEAR(w.pistonStroke, H / biesel, 1e-12);
+    EXPECT_EQ(tank().paddle, "flap");
+    EXPECT_GT(tank().flap.stroke, w.pistonStroke);   // a flap moves more at the surface for the same H
+
+    const double T = w.period;
+    writeElevationTable(dir / "postProcessing" / "gauges" / "0" / "surfaceElevation.dat", {2 * lambda}, depth,
+                        sampleTimes(T, 18), [&](std::size_t, double t) { return 0.012 * std::sin(2 * M_PI * t / T); });
+    const RunResult r = runApp("waveEnergy", caseArg(dir), dir);
+    EXPECT_NE(r.out.find("    piston: H/S = "), std::string::npos) << r.out << r.err;
+    EXPECT_EQ(r.out.find("flap: H/S"), std::string::npos) << r.out;
+    fs::remove_all(dir);
+}
+
 TEST(WaveEnergyApp, rampedSineRecoversFrequencyAndAmplitude)
 {
     const WaveTank& w = tank();

@@ -72,6 +72,24 @@ std::string percent(double v) { std::ostringstream os; os << std::setprecision(3
 
 } // namespace
 
+namespace {
+
+// The paddle's linear transfer function and stroke for the target H (wavemakerTransfer.H).
+std::string paddleLine(const WaveTank& tank)
+{
+    std::ostringstream os;
+    os << std::setprecision(6);
+    if (tank.paddle == "piston")
+        os << "    piston: H/S = " << tank.pistonTransfer << ", stroke S = " << tank.pistonStroke << " m (Biesel)\n";
+    else
+        os << "    flap: H/S = " << tank.flap.transfer << ", stroke S = " << tank.flap.stroke << " m, theta0 = "
+           << tank.flap.theta0 * 180 / M_PI << " deg ("
+           << (tank.convention == StrokeConvention::paper ? "paper" : "linearTheory") << " convention)\n";
+    return os.str();
+}
+
+} // namespace
+
 int main(int argc, char** argv)
 {
     ArgList args("waveEnergy",
@@ -133,9 +151,7 @@ int main(int argc, char** argv)
                   << " m, target H = " << tank.waveHeight << " m, T = " << tank.period << " s, lambda = " << tank.wavelength
                   << " m, kd = " << tank.k * tank.depth << ", c_g = " << tank.groupCelerity << " m/s, ramp " << tank.rampType
                   << " " << tank.rampDuration << " s\n"
-                  << "    flap: H/S = " << tank.flap.transfer << ", stroke S = " << tank.flap.stroke << " m, theta0 = "
-                  << tank.flap.theta0 * 180 / M_PI << " deg ("
-                  << (tank.convention == StrokeConvention::paper ? "paper" : "linearTheory") << " convention)\n"
+                  << paddleLine(tank)
                   << "    rho = " << tank.rho << " kg/m^3, g = " << tank.g << " m/s^2\n";
 
         // -- Window ----------------------------------------------------------------------

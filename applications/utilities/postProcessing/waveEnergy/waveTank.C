@@ -62,7 +62,13 @@ WaveTank readWaveTank(const std::filesystem::path& caseDir)
     w.rampType = ramp.getWordOrDefault("type", {"tanh", "cosine", "none"}, "tanh");
     w.rampDuration = w.rampType == "none" ? 0.0 : ramp.getOrDefault<double>("duration", 2.0) * w.period;
     if (!(w.rampDuration >= 0)) ramp.error("duration", "must not be negative (in wave periods)");
-    w.flap = flapAmplitude(w.waveHeight, w.k, w.depth, w.hingeHeight, w.convention);
+    w.paddle = d.getWordOrDefault("type", {"flap", "piston"}, "flap");
+    if (w.paddle == "piston")
+    {
+        w.pistonTransfer = pistonTransferFunction(w.k * w.depth);
+        w.pistonStroke = w.waveHeight / w.pistonTransfer;
+    }
+    else w.flap = flapAmplitude(w.waveHeight, w.k, w.depth, w.hingeHeight, w.convention);
     return w;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // What waveEnergy needs to know about the tank, from the case's constant/ folder:
-//   constant/waveProperties   wavemaker { waterDepth; waveHeight; wavePeriod | waveLength;
-//                                         hinge; strokeConvention; ramp { type; duration; } }
+//   constant/waveProperties   wavemaker { type flap | piston; waterDepth; waveHeight;
+//                                         wavePeriod | waveLength; hinge; strokeConvention;
+//                                         ramp { type; duration; } }
 //                             (the format of flapWavemaker.H; other keywords are ignored here)
 //   constant/transportProperties  rho0
 //   constant/g                    value (gx 0 gz)
@@ -29,7 +30,10 @@ struct WaveTank
     StrokeConvention convention = StrokeConvention::linearTheory;
     std::string rampType = "tanh";
     double rampDuration = 0;    // [s] (0 for type none)
-    FlapAmplitude flap{};       // the stroke the wavemaker uses for the target H
+    std::string paddle = "flap";   // wavemaker type: flap or piston
+    FlapAmplitude flap{};       // the flap's stroke for the target H (paddle flap)
+    double pistonTransfer = 0;  // H/S of a piston (Biesel), paddle piston
+    double pistonStroke = 0;    // its full stroke S [m]
 };
 
 // Throws FatalError naming the file and keyword when something is missing or wrong.
