@@ -25,27 +25,28 @@ public:
     // Any stored point at a distance < r (r <= cellSize)?
     bool anyWithin(double x, double z, double r) const
     {
-        const long cx = ix(x), cz = ix(z);
         const double r2 = r * r;
-        for (long a = cx - 1; a <= cx + 1; ++a)
-            for (long b = cz - 1; b <= cz + 1; ++b)
-            {
-                const auto it = cells_.find(key(a, b));
-                if (it == cells_.end()) continue;
-                for (const auto& p : it->second)
-                {
-                    const double ex = p[0] - x, ez = p[1] - z;
-                    if (ex * ex + ez * ez < r2) return true;
-                }
-            }
-        return false;
+        return visitNear(x, z, [&](double d2) { return d2 < r2; });
     }
 
     // Distance to the nearest stored point, or cellSize if none is nearer.
     double nearestDistance(double x, double z) const
     {
-        const long cx = ix(x), cz = ix(z);
         double best = cell_ * cell_;
+        visitNear(x, z, [&](double d2) {
+            best = std::min(best, d2);
+            return false;
+        });
+        return std::sqrt(best);
+    }
+
+private:
+    // visit(d2) for the squared distance of every stored point in the 3 x 3 cells around
+    // (x, z), until it returns true; returns whether it did.
+    template<class Visit>
+    bool visitNear(double x, double z, Visit&& visit) const
+    {
+        const long cx = ix(x), cz = ix(z);
         for (long a = cx - 1; a <= cx + 1; ++a)
             for (long b = cz - 1; b <= cz + 1; ++b)
             {
@@ -54,13 +55,12 @@ public:
                 for (const auto& p : it->second)
                 {
                     const double ex = p[0] - x, ez = p[1] - z;
-                    best = std::min(best, ex * ex + ez * ez);
+                    if (visit(ex * ex + ez * ez)) return true;
                 }
             }
-        return std::sqrt(best);
+        return false;
     }
 
-private:
     double cell_;
     std::unordered_map<std::uint64_t, std::vector<std::array<double, 2>>> cells_;
     long ix(double v) const { return long(std::floor(v / cell_)); }

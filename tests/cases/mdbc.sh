@@ -34,21 +34,16 @@ setEntry system/controlDict endTime 0.02
 setEntry system/controlDict writeInterval 0.01
 echo "$mdbcEntry" >> system/sphSchemes
 blockParticles > log.blockParticles
-cp -r "$WORK/straight" "$WORK/stopped"
-sphWaveFoam > log.sphWaveFoam 2>&1 || fail "straight run"
-cd "$WORK/stopped"
-setEntry system/controlDict endTime 0.01
-sphWaveFoam > log.sphWaveFoam.1 2>&1 || fail "first half"
-[ -f 0.01/ghostOffset ] || fail "no 0.01/ghostOffset written with the time"
-# The written offsets are blockParticles' (by id, at the reference pose): the same numbers.
-diff <(grep -v location 0/ghostOffset) <(grep -v location 0.01/ghostOffset) > /dev/null ||
-    fail "0.01/ghostOffset differs from 0/ghostOffset"
-rm 0/ghostOffset
-setEntry system/controlDict endTime 0.02
-sphWaveFoam > log.sphWaveFoam.2 2>&1 || { tail log.sphWaveFoam.2; fail "second half"; }
-grep -q "Restart at time 0.01" log.sphWaveFoam.2 || fail "the second run did not restart from 0.01"
-cmp "$WORK/straight/0.02/particles.vtp" "$WORK/stopped/0.02/particles.vtp" || fail "restarted run differs from the straight run"
-cmp -s "$WORK/stopped/0.01/particles.vtp" "$WORK/stopped/0.02/particles.vtp" && fail "nothing moved"
+# Between the halves: the offsets travel with the written time, and 0/'s are removed so
+# that the restart must read them from 0.01.
+offsetsWritten() {
+    [ -f 0.01/ghostOffset ] || fail "no 0.01/ghostOffset written with the time"
+    # The written offsets are blockParticles' (by id, at the reference pose): the same numbers.
+    diff <(grep -v location 0/ghostOffset) <(grep -v location 0.01/ghostOffset) > /dev/null ||
+        fail "0.01/ghostOffset differs from 0/ghostOffset"
+    rm 0/ghostOffset
+}
+stopAndContinue "$WORK/straight" "$WORK/stopped" offsetsWritten
 # Without any ghost offsets the run stops at once and names the file.
 rm -rf "$WORK/none" && cp -r "$WORK/straight" "$WORK/none" && cd "$WORK/none" && rm -rf 0.01 0.02 0/ghostOffset
 if sphWaveFoam > log.sphWaveFoam 2>&1; then fail "ran without 0/ghostOffset"; fi
