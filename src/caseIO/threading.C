@@ -63,17 +63,6 @@ int threadCount()
 #endif
 }
 
-void setThreads(int n)
-{
-#ifdef _OPENMP
-    omp_set_num_threads(n);
-#endif
-    (void)n;
-    threadsOption = true;
-}
-
-bool threadCountFixed() { return threadsOption || !environment("OMP_NUM_THREADS").empty(); }
-
 void useThreads(int n)
 {
 #ifdef _OPENMP
@@ -81,6 +70,14 @@ void useThreads(int n)
 #endif
     (void)n;
 }
+
+void setThreads(int n)
+{
+    useThreads(n);
+    threadsOption = true;
+}
+
+bool threadCountFixed() { return threadsOption || !environment("OMP_NUM_THREADS").empty(); }
 
 void applyThreadDefaults(char** argv)
 {
