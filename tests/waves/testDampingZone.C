@@ -85,7 +85,7 @@ TEST(DampingZone, dictionaryAndRegistry)
     const auto z = DampingZoneParameters::read(d);
     EXPECT_EQ(z.start, 2.5);
     EXPECT_EQ(z.end, 3.5);
-    EXPECT_EQ(z.beta, 10.0);
+    EXPECT_EQ(z.beta, 40.0);
     const DampingZone stage("absorber", z);
     EXPECT_EQ(stage.hook(), StageHook::afterCorrector);
     EXPECT_NE(stage.describe().find("2.5"), std::string::npos);

@@ -9,6 +9,9 @@
 // so f = 1 at `start` (no jump in the damping where the zone begins), the full rate beta
 // at `end` and beyond; f is kept >= 0. `end` < `start` damps towards -x (a zone at the
 // left end). Fluid particles only; walls and bodies keep their prescribed velocities.
+// The default rate 40 1/s comes from a sweep on tutorials/absorbingTank (2-wavelength zone,
+// kd = 3.27, docs/absorption.md): K_r = 6.3, 5.4, 4.4, 4.0, 4.0 % at beta = 5, 10, 20, 40,
+// 80 1/s. Below 20 the wave that reaches the end wall comes back; above 40 nothing is gained.
 //
 //   constant/sphModels
 //   dampingZone
@@ -16,7 +19,7 @@
 //       type    dampingZone;
 //       start   2.5;       // x [m] where the zone begins (f = 1)
 //       end     3.5;       // x [m] of the full damping rate (two wavelengths from start, say)
-//       beta    10;        // full damping rate [1/s] (default 10, DualSPHysics' redumax)
+//       beta    40;        // full damping rate [1/s] (default 40; DualSPHysics' redumax is 10)
 //   }
 
 #include <cmath>
@@ -32,7 +35,7 @@ namespace swf {
 
 struct DampingZoneParameters
 {
-    double start = 0, end = 1, beta = 10;
+    double start = 0, end = 1, beta = 40;
 
     // The factor f(x, dt) of the equation above.
     double factor(double x, double dt) const
@@ -62,7 +65,7 @@ struct DampingZoneParameters
         DampingZoneParameters z;
         z.start = d.get<double>("start");
         z.end = d.get<double>("end");
-        z.beta = d.getOrDefault<double>("beta", 10.0);
+        z.beta = d.getOrDefault<double>("beta", 40.0);
         if (!std::isfinite(z.start)) d.error("start", "must be a finite position [m]");
         if (!std::isfinite(z.end) || z.end == z.start)
             d.error("end", "must differ from start (the zone's length is |end - start|)");
