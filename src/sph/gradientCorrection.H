@@ -16,6 +16,12 @@
 // below the free surface, whose support is truncated, get a partial correction and the
 // still water is not pushed by the correction's loss of antisymmetry there:
 //   kernelGradientCorrection { type bonetLok; fullSupportFraction 0.75; blendFraction 0.2; }
+// pressureGradient split applies L_i to the difference part of the momentum equation's
+// pressure term only (momentum.H): that part, corrected, is exact for a linear pressure
+// (the hydrostatic field included) at any support, and the rest of the symmetric form, the
+// p_i term that keeps the particles spread and the free surface held, is left as it is:
+//   kernelGradientCorrection { type bonetLok; pressureGradient split; fullSupportFraction 0.65; blendFraction 0.2; }
+// pressureGradient symmetric (the default) applies L_i to the whole symmetric form.
 // none: grad~ = grad, and L is never computed.
 
 #include <algorithm>
@@ -29,18 +35,34 @@ struct NoKernelGradientCorrection
 {
     static constexpr const char* typeName = "none";
     static constexpr bool enabled = false;
+    static constexpr bool splitPressure = false;
 };
 
 struct BonetLokCorrection
 {
     static constexpr const char* typeName = "bonetLok";
     static constexpr bool enabled = true;
+    static constexpr bool splitPressure = false;
     double minDeterminant = 0.1;
     double fullSupportFraction = 0.65;   // correct only where N_i >= this * max_k N_k
     double blendFraction = 0;            // L = I + beta (M^-1 - I), beta from 0 at that count to 1
                                          // at (fullSupportFraction + blendFraction) max_k N_k
     double minNeighbours = 0;            // fullSupportFraction * max_k N_k, set every evaluation
     double blendNeighbours = 0;          // blendFraction * max_k N_k, set every evaluation
+
+    // beta_i: 0 below minNeighbours, ramped to 1 over blendNeighbours (a step without blend).
+    double weight(std::uint32_t N) const
+    {
+        if (double(N) < minNeighbours) return 0.0;
+        return blendNeighbours > 0 ? std::min(1.0, (double(N) - minNeighbours) / blendNeighbours) : 1.0;
+    }
+};
+
+// The same correction applied to the difference part of the pressure term (momentum.H).
+struct BonetLokSplitCorrection : BonetLokCorrection
+{
+    static constexpr const char* typeName = "bonetLok (pressureGradient split)";
+    static constexpr bool splitPressure = true;
 };
 
 // L_i = [[xx, xz], [xz, zz]]; the identity by default.
@@ -110,7 +132,7 @@ struct CorrectionMoments
             L.zz = Mxx / det;
             if (correction.blendNeighbours > 0)
             {
-                const double beta = std::min(1.0, (double(N[i]) - correction.minNeighbours) / correction.blendNeighbours);
+                const double beta = correction.weight(N[i]);
                 L.xx = 1.0 + beta * (L.xx - 1.0);
                 L.xz = beta * L.xz;
                 L.zz = 1.0 + beta * (L.zz - 1.0);

@@ -112,9 +112,21 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
     const double* z = P.z.data();
     if constexpr (Viscosity::needsSoundSpeed)
         if (f.c.size() != n) throw std::logic_error("forces: the viscosity needs sound speeds, SphFields has none");
+    // p / rho^2 for the symmetric pressure term, p / rho for the split one (momentum.H).
+    constexpr bool splitPressure = Correction::splitPressure;
     double* pOverRho2 = f.pOverRho2.data();
+    if constexpr (splitPressure) f.mOverRho.resize(n);
+    double* mOverRho = f.mOverRho.data();
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) pOverRho2[i] = P.p[i] / (P.rho[i] * P.rho[i]);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if constexpr (splitPressure)
+        {
+            pOverRho2[i] = P.p[i] / P.rho[i];
+            mOverRho[i] = P.mass[i] / P.rho[i];
+        }
+        else pOverRho2[i] = P.p[i] / (P.rho[i] * P.rho[i]);
+    }
     if constexpr (Diffusion::enabled) fluidIndicator(P, f);
     if constexpr (Diffusion::needsDensityGradient)
     {
@@ -141,8 +153,9 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
                                                f.drhodt.data()};
     const ContinuityTerm<false> boundaryContinuity_{P.u.data(), P.w.data(), P.mass.data(), f.drhodt.data()};
     // The velocity the viscous term sees: the walls' ghost velocity where there is one.
-    const MomentumTerm<Viscosity> momentum{viscosity,
+    const MomentumTerm<Viscosity, splitPressure> momentum{viscosity,
                                            pOverRho2,
+                                           mOverRho,
                                            P.rho.data(),
                                            P.mass.data(),
                                            f.uVisc.empty() ? P.u.data() : f.uVisc.data(),

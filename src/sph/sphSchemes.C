@@ -94,6 +94,8 @@ const Registry<GradientCorrectionChoice(D)>& gradientCorrections()
                 sd.error("fullSupportFraction", "must be in (0, 2] (a fraction of the largest neighbour count)");
             if (!(c.blendFraction >= 0 && c.blendFraction <= 1))
                 sd.error("blendFraction", "must be in [0, 1] (a fraction of the largest neighbour count)");
+            if (sd.getWordOrDefault("pressureGradient", {"symmetric", "split"}, "symmetric") == "split")
+                return GradientCorrectionChoice{BonetLokSplitCorrection{c}};
             return GradientCorrectionChoice{c};
         });
         reg.add("none", [](D) { return GradientCorrectionChoice{NoKernelGradientCorrection{}}; });

@@ -57,7 +57,7 @@
 namespace swf {
 
 using KernelChoice = std::variant<QuinticKernel, WendlandC2Kernel>;
-using GradientCorrectionChoice = std::variant<NoKernelGradientCorrection, BonetLokCorrection>;
+using GradientCorrectionChoice = std::variant<NoKernelGradientCorrection, BonetLokCorrection, BonetLokSplitCorrection>;
 using ViscosityChoice = std::variant<LaminarViscosity, NoViscosity, ArtificialViscosity, LaminarArtificialViscosity>;
 using DensityFilterChoice = std::variant<ShepardDensityFilter, NoDensityFilter>;
 using DensityDiffusionChoice = std::variant<NoDensityDiffusion, FourtakasDensityDiffusion, AntuonoDensityDiffusion>;

@@ -360,11 +360,13 @@ void SphSolver::evaluateRates(bool filterDensity)
     addTime(timerBoundary_, t0);
 
     t0 = Clock::now();
-    if (auto* c = std::get_if<BonetLokCorrection>(&schemes_.gradientCorrection))
-    {
-        c->minNeighbours = c->fullSupportFraction * double(nMax_);
-        c->blendNeighbours = c->blendFraction * double(nMax_);
-    }
+    std::visit([&](auto& c) {
+        if constexpr (std::decay_t<decltype(c)>::enabled)
+        {
+            c.minNeighbours = c.fullSupportFraction * double(nMax_);
+            c.blendNeighbours = c.blendFraction * double(nMax_);
+        }
+    }, schemes_.gradientCorrection);
     const bool boundaryContinuity = schemes_.wallTreatment->integratesDensity();
     const bool continuityGhostVelocity = schemes_.wallTreatment->continuitySeesGhostVelocity();
     std::visit(

@@ -77,6 +77,12 @@ TEST(SphSchemes, presets)
     EXPECT_EQ(read("massRule numberDensity;\n").massRule, MassRule::numberDensity);
     EXPECT_TRUE(std::holds_alternative<NoKernelGradientCorrection>(
         read("preset paper;\nkernelGradientCorrection { type none; }\n").gradientCorrection));
+    // The split pressure term is its own policy, with the correction's parameters.
+    const auto split = read("kernelGradientCorrection { type bonetLok; pressureGradient split; blendFraction 0.2; }\n");
+    ASSERT_TRUE(std::holds_alternative<BonetLokSplitCorrection>(split.gradientCorrection));
+    EXPECT_DOUBLE_EQ(std::get<BonetLokSplitCorrection>(split.gradientCorrection).blendFraction, 0.2);
+    EXPECT_TRUE(std::holds_alternative<BonetLokCorrection>(
+        read("kernelGradientCorrection { type bonetLok; pressureGradient symmetric; }\n").gradientCorrection));
 }
 
 TEST(SphSchemes, unknownModelNameListsTheValidOnes)

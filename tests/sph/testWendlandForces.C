@@ -88,18 +88,27 @@ double continuityError(double jitter, const Correction& correction)
     return err;
 }
 
-// Largest |a - 0| / g over the bulk for p = rho0 g (H - z) on the lattice.
+// Largest |a - 0| / g for p = rho0 g (H - z) on the lattice (disordered by jitter dx),
+// over the bulk or, with bulkOnly false, over every particle of the block, its edges and
+// corners included.
 template<class Correction>
-double hydrostaticImbalance(const Correction& correction)
+double hydrostaticImbalance(const Correction& correction, double jitter = 0.0, bool bulkOnly = true)
 {
-    Block b(0.0);
+    Block b(jitter);
     const double H = n * dx;
     for (std::size_t i = 0; i < b.P.size(); ++i) b.P.p[i] = rho0 * g * (H - b.P.z[i]);
     b.forces(correction, -g);
     double err = 0;
     for (std::size_t i = 0; i < b.P.size(); ++i)
-        if (b.bulk(i)) err = std::max(err, std::hypot(b.nb.f.ax[i], b.nb.f.az[i]) / g);
+        if (!bulkOnly || b.bulk(i)) err = std::max(err, std::hypot(b.nb.f.ax[i], b.nb.f.az[i]) / g);
     return err;
+}
+
+BonetLokSplitCorrection splitEverywhere()
+{
+    BonetLokSplitCorrection c;
+    c.minNeighbours = 0;
+    return c;
 }
 
 } // namespace
@@ -134,4 +143,52 @@ TEST(WendlandForces, hydrostaticPressureGradientBalancesGravity)
     // sum_j V_j grad W_ij = 0 in the bulk of the lattice); without it, (c - 1) g, 0.2 % of g.
     EXPECT_LT(hydrostaticImbalance(everywhere()), 1e-10);
     EXPECT_LT(hydrostaticImbalance(NoKernelGradientCorrection{}), 5e-3);
+}
+
+// E_i = -2 p_i/rho0 sum_j V_j F_ij r_ij for p = rho0 g (H - z), summed here pair by pair
+// over every particle (no neighbour list), and the largest |a_i - g - E_i| / g of the
+// force pass with the split pressure term.
+double splitPressureResidual(double jitter)
+{
+    Block b(jitter);
+    const double H = n * dx;
+    for (std::size_t i = 0; i < b.P.size(); ++i) b.P.p[i] = rho0 * g * (H - b.P.z[i]);
+    b.forces(splitEverywhere(), -g);
+    double err = 0;
+    for (std::size_t i = 0; i < b.P.size(); ++i)
+    {
+        double ex = 0, ez = 0;
+        for (std::size_t j = 0; j < b.P.size(); ++j)
+        {
+            const double rx = b.P.x[i] - b.P.x[j], rz = b.P.z[i] - b.P.z[j];
+            const double r = std::hypot(rx, rz);
+            if (j == i || r >= b.kernel.support()) continue;
+            const double Vj = b.P.mass[j] / rho0;
+            ex -= Vj * b.kernel.gradFactor(r) * rx;
+            ez -= Vj * b.kernel.gradFactor(r) * rz;
+        }
+        ex *= 2 * b.P.p[i] / rho0;
+        ez *= 2 * b.P.p[i] / rho0;
+        err = std::max(err, std::hypot(b.nb.f.ax[i] - ex, b.nb.f.az[i] - ez) / g);
+    }
+    return err;
+}
+
+TEST(WendlandForces, splitPressureTermLeavesOnlyTheUncorrectedPartOfAHydrostaticField)
+{
+    // dv/dt = -L_i sum_j m_j (p_j - p_i)/(rho_i rho_j) g_ij + E_i + g: the corrected difference
+    // part is -grad p / rho0 for a linear p on any arrangement and any support, so for the
+    // hydrostatic field what is left is E_i alone, at every particle of the block, its edges
+    // and corners (half and quarter supports) included, on the lattice and disordered.
+    EXPECT_LT(splitPressureResidual(0.0), 1e-9);
+    EXPECT_LT(splitPressureResidual(0.2), 1e-9);
+    // E_i is zero in the bulk of the lattice, so there the balance is exact, as with the
+    // plain correction; at the edges the plain correction's L_i E_i is far from zero.
+    EXPECT_LT(hydrostaticImbalance(splitEverywhere()), 1e-10);
+    EXPECT_GT(hydrostaticImbalance(everywhere(), 0.0, false), 1.0);
+    // Without L (the correction off) the split term is the symmetric one.
+    BonetLokSplitCorrection off;
+    off.minNeighbours = 1e9;
+    EXPECT_NEAR(hydrostaticImbalance(off, 0.2, false), hydrostaticImbalance(NoKernelGradientCorrection{}, 0.2, false),
+                1e-9);
 }
