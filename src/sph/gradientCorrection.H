@@ -47,14 +47,18 @@ struct BonetLokCorrection
     double fullSupportFraction = 0.65;   // correct only where N_i >= this * max_k N_k
     double blendFraction = 0;            // L = I + beta (M^-1 - I), beta from 0 at that count to 1
                                          // at (fullSupportFraction + blendFraction) max_k N_k
-    double minNeighbours = 0;            // fullSupportFraction * max_k N_k, set every evaluation
-    double blendNeighbours = 0;          // blendFraction * max_k N_k, set every evaluation
+    // The support measure the fractions apply to: the neighbour count N_i against max_k N_k
+    // (a whole number: beta jumps when a neighbour enters or leaves the support), or
+    // tr(M_i)/2, the moments of eq. 14 (1 for a full support, continuous in the positions).
+    bool momentsMeasure = false;
+    double minNeighbours = 0;            // fullSupportFraction * max_k N_k (or * 1), set every evaluation
+    double blendNeighbours = 0;          // blendFraction * max_k N_k (or * 1), set every evaluation
 
     // beta_i: 0 below minNeighbours, ramped to 1 over blendNeighbours (a step without blend).
-    double weight(std::uint32_t N) const
+    double weight(double measure) const
     {
-        if (double(N) < minNeighbours) return 0.0;
-        return blendNeighbours > 0 ? std::min(1.0, (double(N) - minNeighbours) / blendNeighbours) : 1.0;
+        if (measure < minNeighbours) return 0.0;
+        return blendNeighbours > 0 ? std::min(1.0, (measure - minNeighbours) / blendNeighbours) : 1.0;
     }
 };
 
@@ -125,14 +129,15 @@ struct CorrectionMoments
         CorrectionMatrix L;
         const double Mxx = s[0], Mxz = s[1], Mzz = s[2];
         const double det = Mxx * Mzz - Mxz * Mxz;
-        if (double(N[i]) >= correction.minNeighbours && det > correction.minDeterminant)
+        const double measure = correction.momentsMeasure ? 0.5 * (Mxx + Mzz) : double(N[i]);
+        if (measure >= correction.minNeighbours && det > correction.minDeterminant)
         {
             L.xx = Mzz / det;
             L.xz = -Mxz / det;
             L.zz = Mxx / det;
             if (correction.blendNeighbours > 0)
             {
-                const double beta = correction.weight(N[i]);
+                const double beta = correction.weight(measure);
                 L.xx = 1.0 + beta * (L.xx - 1.0);
                 L.xz = beta * L.xz;
                 L.zz = 1.0 + beta * (L.zz - 1.0);

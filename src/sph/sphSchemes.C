@@ -94,6 +94,8 @@ const Registry<GradientCorrectionChoice(D)>& gradientCorrections()
                 sd.error("fullSupportFraction", "must be in (0, 2] (a fraction of the largest neighbour count)");
             if (!(c.blendFraction >= 0 && c.blendFraction <= 1))
                 sd.error("blendFraction", "must be in [0, 1] (a fraction of the largest neighbour count)");
+            c.momentsMeasure =
+                sd.getWordOrDefault("supportMeasure", {"neighbourCount", "moments"}, "neighbourCount") == "moments";
             if (sd.getWordOrDefault("pressureGradient", {"symmetric", "split"}, "symmetric") == "split")
                 return GradientCorrectionChoice{BonetLokSplitCorrection{c}};
             return GradientCorrectionChoice{c};
@@ -362,7 +364,17 @@ std::string SphSchemes::summary() const
        << "    kernel                        " << kernelName << ", h = " << smoothingLengthRatio << " dx\n"
        << "    massRule                      " << (massRule == MassRule::constant ? "constant" : "numberDensity") << "\n"
        << "    kernelGradientCorrection      "
-       << std::visit([](auto c) { return std::string(c.typeName); }, gradientCorrection) << "\n"
+       << std::visit(
+              [](auto c) {
+                  std::string d = c.typeName;
+                  if constexpr (decltype(c)::enabled)
+                      d += ", from " + std::to_string(c.fullSupportFraction) + " (blend " +
+                           std::to_string(c.blendFraction) + ") of " +
+                           (c.momentsMeasure ? "tr(M)/2" : "the largest neighbour count");
+                  return d;
+              },
+              gradientCorrection)
+       << "\n"
        << "    viscosity                     " << viscosityName;
     if (viscosityName == "artificial" || viscosityName == "laminarArtificial") os << ", alpha " << artificialAlpha;
     os << "\n    densityFilter                 "

@@ -363,8 +363,9 @@ void SphSolver::evaluateRates(bool filterDensity)
     std::visit([&](auto& c) {
         if constexpr (std::decay_t<decltype(c)>::enabled)
         {
-            c.minNeighbours = c.fullSupportFraction * double(nMax_);
-            c.blendNeighbours = c.blendFraction * double(nMax_);
+            const double full = c.momentsMeasure ? 1.0 : double(nMax_);
+            c.minNeighbours = c.fullSupportFraction * full;
+            c.blendNeighbours = c.blendFraction * full;
         }
     }, schemes_.gradientCorrection);
     const bool boundaryContinuity = schemes_.wallTreatment->integratesDensity();

@@ -81,6 +81,10 @@ TEST(SphSchemes, presets)
     const auto split = read("kernelGradientCorrection { type bonetLok; pressureGradient split; blendFraction 0.2; }\n");
     ASSERT_TRUE(std::holds_alternative<BonetLokSplitCorrection>(split.gradientCorrection));
     EXPECT_DOUBLE_EQ(std::get<BonetLokSplitCorrection>(split.gradientCorrection).blendFraction, 0.2);
+    EXPECT_FALSE(std::get<BonetLokSplitCorrection>(split.gradientCorrection).momentsMeasure);
+    const auto moments = read("kernelGradientCorrection { type bonetLok; supportMeasure moments; }\n");
+    EXPECT_TRUE(std::get<BonetLokCorrection>(moments.gradientCorrection).momentsMeasure);
+    EXPECT_THROW(read("kernelGradientCorrection { type bonetLok; supportMeasure moment; }\n"), std::exception);
     EXPECT_TRUE(std::holds_alternative<BonetLokCorrection>(
         read("kernelGradientCorrection { type bonetLok; pressureGradient symmetric; }\n").gradientCorrection));
 }

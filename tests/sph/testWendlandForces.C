@@ -192,3 +192,57 @@ TEST(WendlandForces, splitPressureTermLeavesOnlyTheUncorrectedPartOfAHydrostatic
     EXPECT_NEAR(hydrostaticImbalance(off, 0.2, false), hydrostaticImbalance(NoKernelGradientCorrection{}, 0.2, false),
                 1e-9);
 }
+
+// L_zz of the particle of column n/2, row n-3 (two rows below the block's top edge, a
+// truncated support) while it moves up by dz in `steps` steps, with the blend of `c`.
+std::vector<double> lzzAlongAPath(const BonetLokCorrection& c, double dz, int steps)
+{
+    Block b(0.0);
+    const std::size_t i = std::size_t(n - 3) * n + n / 2;   // latticeBlock: row by row
+    const double z0 = b.P.z[i];
+    std::vector<double> Lzz;
+    for (int k = 0; k <= steps; ++k)
+    {
+        b.P.z[i] = z0 + dz * k / steps;
+        b.nb.build(b.P, b.kernel.support());
+        pairPasses::kernelSums<WendlandC2Kernel, NoDensityFilter>(b.kernel, b.nb.nl, b.P, b.nb.f);
+        Lzz.push_back(pairPasses::correctionMatrices(b.kernel, c, b.nb.nl, b.P, b.nb.f)[i].zz);
+    }
+    return Lzz;
+}
+
+double largestStep(const std::vector<double>& v)
+{
+    double s = 0;
+    for (std::size_t k = 1; k < v.size(); ++k) s = std::max(s, std::abs(v[k] - v[k - 1]));
+    return s;
+}
+
+TEST(WendlandForces, momentsSupportMeasureBlendsTheCorrectionContinuously)
+{
+    // supportMeasure moments: beta from tr(M_i)/2, which is 1 for a full support and
+    // continuous in the positions; neighbourCount: beta from N_i, which jumps by
+    // 1/blendNeighbours each time a neighbour crosses the support radius.
+    BonetLokCorrection moments;
+    moments.momentsMeasure = true;
+    moments.minNeighbours = 0.75;     // full from tr(M)/2 = 0.95: the lattice's bulk has 0.998
+    moments.blendNeighbours = 0.2;
+    Block b(0.0);
+    const auto Lm = pairPasses::correctionMatrices(b.kernel, moments, b.nb.nl, b.P, b.nb.f);
+    const auto Lfull = pairPasses::correctionMatrices(b.kernel, everywhere(), b.nb.nl, b.P, b.nb.f);
+    for (std::size_t i = 0; i < b.P.size(); ++i)
+    {
+        if (b.bulk(i)) EXPECT_NEAR(Lm[i].zz, Lfull[i].zz, 1e-12);     // full support: the whole L
+        if (b.P.z[i] > (n - 1.5) * dx) EXPECT_EQ(Lm[i].zz, 1.0);        // the edge row: none
+    }
+    const std::uint32_t nMax = *std::max_element(b.nb.f.N.begin(), b.nb.f.N.end());
+    BonetLokCorrection count;
+    count.minNeighbours = 0.65 * nMax;
+    count.blendNeighbours = 0.2 * nMax;
+    // Over one dx in 400 steps: the moments blend moves by steps of the order of the step,
+    // the count blend jumps.
+    const auto smooth = lzzAlongAPath(moments, dx, 400), jumps = lzzAlongAPath(count, dx, 400);
+    EXPECT_GT(std::abs(smooth.back() - smooth.front()), 0.01);      // it does change along the path
+    EXPECT_LT(largestStep(smooth), 0.05 * std::abs(smooth.back() - smooth.front()));
+    EXPECT_GT(largestStep(jumps), 5 * largestStep(smooth));
+}
