@@ -91,9 +91,9 @@ const Registry<GradientCorrectionChoice(D)>& gradientCorrections()
             c.blendFraction = sd.getOrDefault<double>("blendFraction", 0.0);
             // Above 1 no particle qualifies: the correction is computed and never applied.
             if (!(c.fullSupportFraction > 0 && c.fullSupportFraction <= 2))
-                sd.error("fullSupportFraction", "must be in (0, 2] (a fraction of the largest neighbour count)");
+                sd.error("fullSupportFraction", "must be in (0, 2] (a fraction of the support measure's full value)");
             if (!(c.blendFraction >= 0 && c.blendFraction <= 1))
-                sd.error("blendFraction", "must be in [0, 1] (a fraction of the largest neighbour count)");
+                sd.error("blendFraction", "must be in [0, 1] (a fraction of the support measure's full value)");
             c.momentsMeasure =
                 sd.getWordOrDefault("supportMeasure", {"neighbourCount", "moments"}, "neighbourCount") == "moments";
             if (sd.getWordOrDefault("pressureGradient", {"symmetric", "split"}, "symmetric") == "split")

@@ -5,7 +5,10 @@
 //   kernel      quintic;        // quintic | wendlandC2
 //   smoothingLengthRatio 1.33;  // h / dx
 //   massRule    constant;       // constant (m = rho dx^2 at start) | numberDensity (paper: m_i = rho_i / sum_j W_ij)
-//   kernelGradientCorrection { type bonetLok; minDeterminant 0.1; }          // | none
+//   kernelGradientCorrection { type bonetLok; minDeterminant 0.1;            // | none
+//                              pressureGradient symmetric;   // | split (L on the difference part only, momentum.H)
+//                              supportMeasure neighbourCount; // | moments: beta from N/max N or from tr(M)/2
+//                              fullSupportFraction 0.65; blendFraction 0; }  // beta 0 below 0.65, ramp to 1 over 0
 //   viscosity       { type laminar; }                                        // | artificial | laminarArtificial | none
 //   densityFilter   { type shepard; }                                        // | none
 //   densityDiffusion { type antuono; delta 0.1; }   // | fourtakas | none, see densityDiffusion.H
