@@ -52,7 +52,9 @@ ref=$(run paper paperCase)
 for off in "kernelGradientCorrection { type none; }" "densityFilter { type none; }" \
            "freeSurfaceVelocityCorrection { type none; }" "shifting { type none; }" \
            "viscosity { type none; }" "massRule constant;" "wallTreatment { type adami; }" \
-           "kernel wendlandC2;" "densityDiffusion { type fourtakas; }"; do
+           "kernel wendlandC2;" "densityDiffusion { type fourtakas; }" \
+           "kernelGradientCorrection { type bonetLok; pressureGradient split; }" \
+           "kernelGradientCorrection { type bonetLok; supportMeasure moments; fullSupportFraction 0.9; blendFraction 0.1; }"; do
     other=$(run "$(echo "$off" | tr -cd 'a-zA-Z')" paperCase "$off")
     echo "paper preset with '$off':"
     compare "$ref" "$other" differ 1e-9 0.5 0.1 || fail "'$off' does not change the flow as a switch should"
