@@ -14,6 +14,12 @@ add_test(NAME longRun_waveHeightHistory
                  ${PROJECT_BINARY_DIR}/tests/cases/longRunHistory)
 set_tests_properties(longRun_waveHeightHistory PROPERTIES TIMEOUT 120 LABELS case)
 
+# The flap tank's phase-speed script on synthetic gauge tables of known wavenumber.
+add_test(NAME flapWaveTank_phaseSpeed
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/checkPhaseSpeed.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/tests/cases/phaseSpeed)
+set_tests_properties(flapWaveTank_phaseSpeed PROPERTIES TIMEOUT 120 LABELS case)
+
 # The wave-accuracy targets (lambda/40, 12 periods, one thread): H at lambda within 5 % of
 # the target, H(2 lambda)/H(lambda) >= 0.99. DISABLED until the wave-accuracy work meets them:
 # the code of 2026-12-16 gave H(lambda) = 0.876 of the target and H(2 lambda)/H(lambda) = 0.958.
