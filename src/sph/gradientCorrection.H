@@ -44,9 +44,9 @@ struct BonetLokCorrection
     static constexpr bool enabled = true;
     static constexpr bool splitPressure = false;
     double minDeterminant = 0.1;
-    double fullSupportFraction = 0.65;   // correct only where N_i >= this * max_k N_k
-    double blendFraction = 0;            // L = I + beta (M^-1 - I), beta from 0 at that count to 1
-                                         // at (fullSupportFraction + blendFraction) max_k N_k
+    double fullSupportFraction = 0.65;   // correct only where the support measure >= this * its full value
+    double blendFraction = 0;            // L = I + beta (M^-1 - I), beta from 0 there to 1 at
+                                         // (fullSupportFraction + blendFraction) * the full value
     // The support measure the fractions apply to: the neighbour count N_i against max_k N_k
     // (a whole number: beta jumps when a neighbour enters or leaves the support), or
     // tr(M_i)/2, the moments of eq. 14 (1 for a full support, continuous in the positions).

@@ -26,8 +26,8 @@ struct MomentumTerm
 {
     static constexpr int sums = splitPressure ? 4 : 2;
     Viscosity viscosity;
-    const double* pOverRho2 = nullptr;   // p / rho^2, or with splitPressure p / rho
-    const double* mOverRho = nullptr;    // m / rho (splitPressure)
+    const double* pressureFactor = nullptr;   // p / rho^2, or with splitPressure p / rho
+    const double* mOverRho = nullptr;         // m / rho (splitPressure)
     const double* rho = nullptr;
     const double* m = nullptr;
     const double* uv = nullptr;
@@ -40,14 +40,14 @@ struct MomentumTerm
     struct Local
     {
         Viscosity viscosity;
-        const double* __restrict pOverRho2;
+        const double* __restrict pressureFactor;
         const double* __restrict mOverRho;
         const double* __restrict rho;
         const double* __restrict m;
         const double* __restrict uv;
         const double* __restrict wv;
         const double* __restrict c;
-        double pI, rhoI, uvI, wvI, cI;   // pI: p_i/rho_i^2, or with splitPressure p_i/rho_i
+        double pI, rhoI, uvI, wvI, cI;   // pI: pressureFactor of i
         double invRhoI;
         void start(double* s) const
         {
@@ -61,7 +61,7 @@ struct MomentumTerm
             if constexpr (splitPressure)
             {
                 // m_j (p_j - p_i)/(rho_i rho_j) = m_j (p_j/rho_j) / rho_i - (m_j/rho_j) (p_i/rho_i)
-                const double coef = m[j] * (pOverRho2[j] * invRhoI + viscosity.Pi(st)) - mOverRho[j] * pI;
+                const double coef = m[j] * (pressureFactor[j] * invRhoI + viscosity.Pi(st)) - mOverRho[j] * pI;
                 s[0] -= coef * (p.F * p.ex);
                 s[1] -= coef * (p.F * p.ez);
                 s[2] -= mOverRho[j] * (p.F * p.ex);
@@ -69,7 +69,7 @@ struct MomentumTerm
             }
             else
             {
-                const double coef = m[j] * (pI + pOverRho2[j] + viscosity.Pi(st));
+                const double coef = m[j] * (pI + pressureFactor[j] + viscosity.Pi(st));
                 s[0] -= coef * (p.F * p.ex);
                 s[1] -= coef * (p.F * p.ez);
             }
@@ -77,8 +77,8 @@ struct MomentumTerm
     };
     Local at(std::size_t i) const
     {
-        return {viscosity, pOverRho2, mOverRho, rho, m, uv, wv, c,
-                pOverRho2[i], rho[i], uv[i], wv[i], Viscosity::needsSoundSpeed ? c[i] : 0.0, 1.0 / rho[i]};
+        return {viscosity, pressureFactor, mOverRho, rho, m, uv, wv, c,
+                pressureFactor[i], rho[i], uv[i], wv[i], Viscosity::needsSoundSpeed ? c[i] : 0.0, 1.0 / rho[i]};
     }
     void finish(std::size_t i, const double* s, const CorrectionMatrix& L) const
     {
@@ -86,8 +86,8 @@ struct MomentumTerm
         applyCorrection(L.xx, L.xz, L.zz, accX, accZ);
         if constexpr (splitPressure)
         {
-            accX += 2.0 * pOverRho2[i] * s[2];
-            accZ += 2.0 * pOverRho2[i] * s[3];
+            accX += 2.0 * pressureFactor[i] * s[2];
+            accZ += 2.0 * pressureFactor[i] * s[3];
         }
         ax[i] = accX + gx;
         az[i] = accZ + gz;

@@ -112,17 +112,22 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
     const double* z = P.z.data();
     if constexpr (Viscosity::needsSoundSpeed)
         if (f.c.size() != n) throw std::logic_error("forces: the viscosity needs sound speeds, SphFields has none");
-    // p / rho^2 for the symmetric pressure term, p / rho for the split one (momentum.H).
+    // p / rho^2 for the symmetric pressure term; p / rho and m / rho for the split one (momentum.H).
     constexpr bool splitPressure = Correction::splitPressure;
     double* pOverRho2 = f.pOverRho2.data();
-    if constexpr (splitPressure) f.mOverRho.resize(n);
+    if constexpr (splitPressure)
+    {
+        f.pOverRho.resize(n);
+        f.mOverRho.resize(n);
+    }
+    double* pOverRho = f.pOverRho.data();
     double* mOverRho = f.mOverRho.data();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
         if constexpr (splitPressure)
         {
-            pOverRho2[i] = P.p[i] / P.rho[i];
+            pOverRho[i] = P.p[i] / P.rho[i];
             mOverRho[i] = P.mass[i] / P.rho[i];
         }
         else pOverRho2[i] = P.p[i] / (P.rho[i] * P.rho[i]);
@@ -154,7 +159,7 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
     const ContinuityTerm<false> boundaryContinuity_{P.u.data(), P.w.data(), P.mass.data(), f.drhodt.data()};
     // The velocity the viscous term sees: the walls' ghost velocity where there is one.
     const MomentumTerm<Viscosity, splitPressure> momentum{viscosity,
-                                           pOverRho2,
+                                           splitPressure ? pOverRho : pOverRho2,
                                            mOverRho,
                                            P.rho.data(),
                                            P.mass.data(),

@@ -232,8 +232,8 @@ TEST(WendlandForces, momentsSupportMeasureBlendsTheCorrectionContinuously)
     const auto Lfull = pairPasses::correctionMatrices(b.kernel, everywhere(), b.nb.nl, b.P, b.nb.f);
     for (std::size_t i = 0; i < b.P.size(); ++i)
     {
-        if (b.bulk(i)) EXPECT_NEAR(Lm[i].zz, Lfull[i].zz, 1e-12);     // full support: the whole L
-        if (b.P.z[i] > (n - 1.5) * dx) EXPECT_EQ(Lm[i].zz, 1.0);        // the edge row: none
+        if (b.bulk(i)) { EXPECT_NEAR(Lm[i].zz, Lfull[i].zz, 1e-12); }   // full support: the whole L
+        if (b.P.z[i] > (n - 1.5) * dx) { EXPECT_EQ(Lm[i].zz, 1.0); }      // the edge row: none
     }
     const std::uint32_t nMax = *std::max_element(b.nb.f.N.begin(), b.nb.f.N.end());
     BonetLokCorrection count;
