@@ -21,6 +21,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from syntheticGauges import writeGaugeCase  # noqa: E402
+
 src, work = sys.argv[1], sys.argv[2]
 script = os.path.join(src, "tutorials", "flapWaveTank", "phaseSpeed.py")
 g, lam, d, H = 9.81, 0.25, 0.25, 0.025
@@ -33,24 +36,14 @@ errors = []
 
 def run(name, kRatio):
     case = os.path.join(work, name)
-    os.makedirs(os.path.join(case, "constant"), exist_ok=True)
-    os.makedirs(os.path.join(case, "postProcessing", "gauges", "0"), exist_ok=True)
-    with open(os.path.join(case, "constant", "waveProperties"), "w") as f:
-        f.write("wavemaker\n{\n    type flap;\n    waterDepth 0.25;\n    waveHeight 0.025;\n"
-                "    waveLength 0.25;\n}\n")
     rng = np.random.default_rng(7)
     t = np.arange(0, 13 * T, T / 50 * 1.0013)
     k = kRatio * kLin
     amp = lambda x: 0.5 * H * (1 - 0.04 * x / lam)
     cols = [amp(x) * np.cos(w * t - k * x) + 0.1 * amp(x) * np.cos(2 * (w * t - k * x))
             + rng.uniform(-1e-5, 1e-5, t.size) for x in gauges]
-    with open(os.path.join(case, "postProcessing", "gauges", "0", "surfaceElevation.dat"), "w") as f:
-        f.write("# Surface elevation eta = z* - 0.25 [m]\n")
-        for i, x in enumerate(gauges):
-            f.write(f"# Gauge {i} ({x:g} 0 0)\n")
-        f.write("# Time  " + "  ".join(f"eta{i}" for i in range(len(gauges))) + "\n")
-        for r in range(t.size):
-            f.write(f"{t[r]:.8g} " + " ".join(f"{c[r]:.8g}" for c in cols) + "\n")
+    writeGaugeCase(case, "wavemaker\n{\n    type flap;\n    waterDepth 0.25;\n    waveHeight 0.025;\n"
+                   "    waveLength 0.25;\n}\n", gauges, t, cols)
     out = subprocess.run([sys.executable, script, case], capture_output=True, text=True)
     print(out.stdout, out.stderr)
     if out.returncode != 0:

@@ -29,6 +29,9 @@ import sys
 import numpy as np
 import vtk
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from syntheticGauges import writeGaugeCase  # noqa: E402
+
 src, work = sys.argv[1], sys.argv[2]
 script = os.path.join(src, "tutorials", "longRun", "waveHeightHistory.py")
 g, lam, d = 9.81, 0.25, 0.25
@@ -58,22 +61,15 @@ def writeParticles(case, time, nFluid):
 
 def makeCase(name, height):
     case = os.path.join(work, name)
-    os.makedirs(os.path.join(case, "constant"), exist_ok=True)
-    os.makedirs(os.path.join(case, "postProcessing", "gauges", "0"), exist_ok=True)
-    with open(os.path.join(case, "constant", "waveProperties"), "w") as f:
-        f.write("wavemaker\n{\n    type flap;\n    waterDepth 0.25;\n    waveHeight 0.025;\n"
-                "    waveLength 0.25;\n    ramp { type tanh; duration 2; }\n}\n")
     rng = np.random.default_rng(5)
     t = np.arange(0, 100 * T, T / 50 * 1.0013)
     H = height(t)
     eta = 0.5 * H * np.sin(w * t) + 0.1 * 0.5 * H * np.cos(2 * w * t) + rng.uniform(-1e-5, 1e-5, t.size)
     eta *= np.tanh(3 * t / (2 * T))
     eta[(t > 1.0) & (t < 1.0 + T / 40)] = 0.1
-    with open(os.path.join(case, "postProcessing", "gauges", "0", "surfaceElevation.dat"), "w") as f:
-        f.write("# Surface elevation eta = z* - 0.25 [m]\n# Gauge 0 (0.5 0 0)\n# Gauge 1 (0.5625 0 0)\n"
-                "# Gauge 2 (0.25 0 0)\n# Time  eta0  eta1  eta2\n")
-        for ti, e in zip(t, eta):
-            f.write(f"{ti:.8g} {e:.8g} {0.5 * e:.8g} nan\n")
+    writeGaugeCase(case, "wavemaker\n{\n    type flap;\n    waterDepth 0.25;\n    waveHeight 0.025;\n"
+                   "    waveLength 0.25;\n    ramp { type tanh; duration 2; }\n}\n",
+                   [0.5, 0.5625, 0.25], t, [eta, 0.5 * eta, np.full_like(t, np.nan)])
     writeParticles(case, "0", 5)
     writeParticles(case, "40", 4)
     out = subprocess.run([sys.executable, script, case], capture_output=True, text=True)
