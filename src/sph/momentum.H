@@ -36,6 +36,7 @@ struct MomentumTerm
     double* ax = nullptr;
     double* az = nullptr;
     double gx = 0, gz = 0;
+    const double* isWall = nullptr;     // 1 for a fixed wall particle, else 0, when the viscosity needs it
 
     struct Local
     {
@@ -47,6 +48,7 @@ struct MomentumTerm
         const double* __restrict uv;
         const double* __restrict wv;
         const double* __restrict c;
+        const double* __restrict isWall;
         double pI, rhoI, uvI, wvI, cI;   // pI: pressureFactor of i
         double invRhoI;
         void start(double* s) const
@@ -56,8 +58,9 @@ struct MomentumTerm
         void pair(double* s, const Pair& p) const
         {
             const std::uint32_t j = p.j;
-            PairState st{(uvI - uv[j]) * p.ex + (wvI - wv[j]) * p.ez, p.r2, rhoI, rho[j], 0, 0};
+            PairState st{(uvI - uv[j]) * p.ex + (wvI - wv[j]) * p.ez, p.r2, rhoI, rho[j], 0, 0, 0};
             if constexpr (Viscosity::needsSoundSpeed) { st.cI = cI; st.cJ = c[j]; }
+            if constexpr (Viscosity::needsWallFlag) st.wallJ = isWall[j];
             if constexpr (splitPressure)
             {
                 // m_j (p_j - p_i)/(rho_i rho_j) = m_j (p_j/rho_j) / rho_i - (m_j/rho_j) (p_i/rho_i)
@@ -77,7 +80,7 @@ struct MomentumTerm
     };
     Local at(std::size_t i) const
     {
-        return {viscosity, pressureFactor, mOverRho, rho, m, uv, wv, c,
+        return {viscosity, pressureFactor, mOverRho, rho, m, uv, wv, c, isWall,
                 pressureFactor[i], rho[i], uv[i], wv[i], Viscosity::needsSoundSpeed ? c[i] : 0.0, 1.0 / rho[i]};
     }
     void finish(std::size_t i, const double* s, const CorrectionMatrix& L) const

@@ -32,6 +32,9 @@ const Registry<ViscosityChoice(const ViscosityParameters&)>& viscosities()
         reg.add("artificial", [=](P v) { return ViscosityChoice{artificial(v)}; }, "Monaghan & Kos 1999");
         reg.add("laminarArtificial",
                 [=](P v) { return ViscosityChoice{LaminarArtificialViscosity{laminar(v), artificial(v)}}; });
+        reg.add("laminarWallArtificial",
+                [=](P v) { return ViscosityChoice{LaminarWallArtificialViscosity{laminar(v), artificial(v)}}; },
+                "laminar; Monaghan & Kos artificial on fluid-wall pairs only");
         reg.add("none", [](P) { return ViscosityChoice{NoViscosity{}}; });
         return reg;
     }();
@@ -225,11 +228,20 @@ SphSchemes SphSchemes::read(const Dictionary& d)
 
     s.gradientCorrection = selectModel(d, "kernelGradientCorrection", gradientCorrections(), paper ? "bonetLok" : "none");
 
-    s.viscosityName = modelType(d, "viscosity", viscosities().names(), "laminar");
+    // The default preset: laminar, with the artificial term on fluid-wall pairs (alpha 0.1), a
+    // wall friction that stops the slip along the walls in still water (docs/validation.md,
+    // "Still water: the walls' slip"); the paper's laminar viscosity in the paper preset.
+    s.viscosityName = modelType(d, "viscosity", viscosities().names(), paper ? "laminar" : "laminarWallArtificial");
+    if (s.viscosityName == "laminarWallArtificial") s.artificialAlpha = 0.1;
     if (d.found("viscosity"))
     {
         const Dictionary& sd = d.subDict("viscosity");
-        if (s.viscosityName == "artificial" || s.viscosityName == "laminarArtificial")
+        if (s.viscosityName == "laminarWallArtificial")
+        {
+            s.artificialAlpha = sd.getOrDefault<double>("alpha", 0.1);
+            if (!(s.artificialAlpha > 0)) sd.error("alpha", "must be positive");
+        }
+        else if (s.viscosityName == "artificial" || s.viscosityName == "laminarArtificial")
         {
             s.artificialAlpha = sd.get<double>("alpha");
             if (!(s.artificialAlpha > 0)) sd.error("alpha", "must be positive");
@@ -377,6 +389,7 @@ std::string SphSchemes::summary() const
        << "\n"
        << "    viscosity                     " << viscosityName;
     if (viscosityName == "artificial" || viscosityName == "laminarArtificial") os << ", alpha " << artificialAlpha;
+    if (viscosityName == "laminarWallArtificial") os << ", alpha " << artificialAlpha << " on fluid-wall pairs";
     os << "\n    densityFilter                 "
        << std::visit([](auto c) { return std::string(c.typeName); }, densityFilter) << "\n"
        << "    densityDiffusion              "

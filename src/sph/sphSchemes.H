@@ -61,7 +61,8 @@ namespace swf {
 
 using KernelChoice = std::variant<QuinticKernel, WendlandC2Kernel>;
 using GradientCorrectionChoice = std::variant<NoKernelGradientCorrection, BonetLokCorrection, BonetLokSplitCorrection>;
-using ViscosityChoice = std::variant<LaminarViscosity, NoViscosity, ArtificialViscosity, LaminarArtificialViscosity>;
+using ViscosityChoice = std::variant<LaminarViscosity, NoViscosity, ArtificialViscosity, LaminarArtificialViscosity,
+                                     LaminarWallArtificialViscosity>;
 using DensityFilterChoice = std::variant<ShepardDensityFilter, NoDensityFilter>;
 using DensityDiffusionChoice = std::variant<NoDensityDiffusion, FourtakasDensityDiffusion, AntuonoDensityDiffusion>;
 

@@ -4,6 +4,7 @@
 //   viscosity { type laminar; }                        // default
 //   viscosity { type laminarArtificial; alpha 0.01; }  // laminar plus Monaghan-Kos artificial
 //   viscosity { type artificial; alpha 0.01; }         // artificial only
+//   viscosity { type laminarWallArtificial; alpha 0.1; }  // laminar; artificial on fluid-wall pairs only
 //   viscosity { type none; }
 //
 // laminar (Monaghan 2005 / Cleary, 2-D, harmonic mean of mu_i = rho_i nu):
@@ -11,6 +12,16 @@
 //   With mu = rho nu the prefactor reduces to 16 nu / (rho_i + rho_j).
 // artificial (Monaghan & Kos 1999), only for approaching pairs (v_ij . r_ij < 0):
 //   Pi_ij = - alpha cbar_ij mu_ij / rhobar_ij,  mu_ij = h (v_ij . r_ij)/(r_ij^2 + 0.01 h^2)
+// laminarWallArtificial: laminar between all pairs, plus the artificial term above between a
+//   fluid particle and a fixed wall particle only (the tank's walls and floor, the beach; not
+//   a moving body: the flap's motion is what makes the wave, and its run-up along the flap
+//   would be damped), in the manner of DualSPHysics' ViscoBoundFactor. With the dynamic boundary the walls hold the water only
+//   through the pressure: nothing resists its slip along a wall, and where the wall does not
+//   lie on the fluid's lattice (the 1:2.5 beach) the pressure term's discretisation error has
+//   a part along the wall that drives the adjacent row up the slope in still water
+//   (docs/validation.md, "The tank at rest"). The friction damps that slip; away from the
+//   walls nothing changes, and the orbital motion of a deep-water wave at the bottom is
+//   e^(-kd) of that at the surface.
 // nu comes from constant/transportProperties.
 
 #include <cmath>
@@ -23,12 +34,14 @@ struct PairState
     double r2;        // r_ij^2
     double rhoI, rhoJ;
     double cI, cJ;    // local sound speeds
+    double wallJ = 0;       // 1 when j is a fixed wall particle, else 0 (only where needsWallFlag)
 };
 
 struct NoViscosity
 {
     static constexpr const char* typeName = "none";
     static constexpr bool needsSoundSpeed = false;
+    static constexpr bool needsWallFlag = false;
     double Pi(const PairState&) const { return 0.0; }
 };
 
@@ -36,6 +49,7 @@ struct LaminarViscosity
 {
     static constexpr const char* typeName = "laminar";
     static constexpr bool needsSoundSpeed = false;
+    static constexpr bool needsWallFlag = false;
     double nu = 1e-6, eta2 = 0;    // eta2 = 0.01 h^2
 
     // 16 mu_i mu_j / (rho_i rho_j (mu_i + mu_j)) with mu = rho nu equals 16 nu / (rho_i + rho_j);
@@ -47,6 +61,7 @@ struct ArtificialViscosity
 {
     static constexpr const char* typeName = "artificial";
     static constexpr bool needsSoundSpeed = true;
+    static constexpr bool needsWallFlag = false;
     double alpha = 0.01, h = 0, eta2 = 0;
 
     double Pi(const PairState& s) const
@@ -60,9 +75,20 @@ struct LaminarArtificialViscosity
 {
     static constexpr const char* typeName = "laminarArtificial";
     static constexpr bool needsSoundSpeed = true;
+    static constexpr bool needsWallFlag = false;
     LaminarViscosity laminar;
     ArtificialViscosity artificial;
     double Pi(const PairState& s) const { return laminar.Pi(s) + artificial.Pi(s); }
+};
+
+struct LaminarWallArtificialViscosity
+{
+    static constexpr const char* typeName = "laminarWallArtificial";
+    static constexpr bool needsSoundSpeed = true;
+    static constexpr bool needsWallFlag = true;
+    LaminarViscosity laminar;
+    ArtificialViscosity artificial;
+    double Pi(const PairState& s) const { return laminar.Pi(s) + s.wallJ * artificial.Pi(s); }
 };
 
 } // namespace swf

@@ -51,7 +51,8 @@ done
 ref=$(run paper paperCase)
 for off in "kernelGradientCorrection { type none; }" "densityFilter { type none; }" \
            "freeSurfaceVelocityCorrection { type none; }" "shifting { type none; }" \
-           "viscosity { type none; }" "massRule constant;" "wallTreatment { type adami; }" \
+           "viscosity { type none; }" "viscosity { type laminarWallArtificial; alpha 0.1; }" \
+           "massRule constant;" "wallTreatment { type adami; }" \
            "kernel wendlandC2;" "densityDiffusion { type fourtakas; }" \
            "kernelGradientCorrection { type bonetLok; pressureGradient split; }" \
            "kernelGradientCorrection { type bonetLok; supportMeasure moments; fullSupportFraction 0.9; blendFraction 0.1; }"; do

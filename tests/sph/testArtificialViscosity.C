@@ -69,12 +69,12 @@ struct IsolatedPair
     Neighbourhood nb;
     QuinticKernel kernel{1.33 * dx};
 
-    explicit IsolatedPair(double approachSpeed)
+    explicit IsolatedPair(double approachSpeed, ParticleType second = ParticleType::fluid)
     {
         P.dx = dx;
         const double ex = 0.96 * dx, ez = 0.72 * dx;    // r = 1.2 dx
         P.add(0.5, 0.5, ParticleType::fluid);
-        P.add(0.5 + ex, 0.5 + ez, ParticleType::fluid);
+        P.add(0.5 + ex, 0.5 + ez, second);
         const double r = std::hypot(ex, ez);
         P.rho = {1000.0, 1004.0};
         P.mass = {1000 * dx * dx, 1.3 * 1000 * dx * dx};
@@ -150,5 +150,40 @@ TEST(ArtificialViscosity, leavesARecedingPairToThePressure)
         EXPECT_NE(pair.nb.f.ax[i], 0.0);
         EXPECT_DOUBLE_EQ(pair.nb.f.ax[i], pressureOnly.nb.f.ax[i]) << i;
         EXPECT_DOUBLE_EQ(pair.nb.f.az[i], pressureOnly.nb.f.az[i]) << i;
+    }
+}
+
+// laminarWallArtificial: the laminar term between every pair, the artificial term added
+// only where the neighbour is a fixed wall particle (not fluid, not a moving body).
+TEST(LaminarWallArtificialViscosity, addsTheArtificialTermOnFluidWallPairsOnly)
+{
+    const double h = 1.33 * dx;
+    const LaminarViscosity laminar{1e-3, 0.01 * h * h};    // a large nu, so that it shows
+    const LaminarWallArtificialViscosity wallFriction{laminar, viscosityFor(h)};
+    const LaminarArtificialViscosity everywhere{laminar, viscosityFor(h)};
+    for (const ParticleType second : {ParticleType::fluid, ParticleType::wall, ParticleType::body})
+    {
+        const bool boundary = second == ParticleType::wall;
+        IsolatedPair withFriction(0.5, second), laminarOnly(0.5, second), both(0.5, second);
+        withFriction.forces(wallFriction);
+        laminarOnly.forces(laminar);
+        both.forces(everywhere);
+        // Particle 0 is fluid: beside a fluid particle or a body's the laminar term alone,
+        // beside a wall particle the laminar and the artificial term.
+        const auto& expected = boundary ? both.nb.f : laminarOnly.nb.f;
+        const auto& other = boundary ? laminarOnly.nb.f : both.nb.f;
+        EXPECT_DOUBLE_EQ(withFriction.nb.f.ax[0], expected.ax[0]) << int(second);
+        EXPECT_DOUBLE_EQ(withFriction.nb.f.az[0], expected.az[0]) << int(second);
+        // ... and the two differ, so that the comparison means something.
+        EXPECT_GT(std::abs(withFriction.nb.f.ax[0] - other.ax[0]), 1e-6 * std::abs(expected.ax[0])) << int(second);
+        // The friction decelerates the fluid particle relative to the wall.
+        if (boundary)
+        {
+            const ParticleSet& P = withFriction.P;
+            const double u01 = P.u[0] - P.u[1], w01 = P.w[0] - P.w[1];
+            const double dax = withFriction.nb.f.ax[0] - laminarOnly.nb.f.ax[0];
+            const double daz = withFriction.nb.f.az[0] - laminarOnly.nb.f.az[0];
+            EXPECT_LT(dax * u01 + daz * w01, 0.0);
+        }
     }
 }

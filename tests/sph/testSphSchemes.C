@@ -60,6 +60,12 @@ TEST(SphSchemes, presets)
     EXPECT_EQ(deflt.timeIntegration->typeName(), "symplectic");
     EXPECT_EQ(deflt.wallTreatment->describe(), "dynamic, density not clamped");
     EXPECT_EQ(paper.timeIntegration->typeName(), "predictorCorrector");
+    // The wall friction: the default's, alpha 0.1 unless given; the paper's laminar viscosity.
+    EXPECT_EQ(deflt.viscosityName, "laminarWallArtificial");
+    EXPECT_DOUBLE_EQ(deflt.artificialAlpha, 0.1);
+    EXPECT_DOUBLE_EQ(read("viscosity { type laminarWallArtificial; alpha 0.03; }\n").artificialAlpha, 0.03);
+    EXPECT_EQ(paper.viscosityName, "laminar");
+    EXPECT_EQ(read("viscosity { type laminar; }\n").viscosityName, "laminar");
     EXPECT_EQ(paper.wallTreatment->describe(), "dynamic, density clamped at >= rho0");
     EXPECT_EQ(read("wallTreatment { type dynamic; clampDensity yes; }\n").wallTreatment->describe(),
               "dynamic, density clamped at >= rho0");
@@ -95,7 +101,7 @@ TEST(SphSchemes, unknownModelNameListsTheValidOnes)
     // Where (file:line), what, the valid choices and the nearest one.
     EXPECT_TRUE(has(e, "system/sphSchemes:2")) << e;
     EXPECT_TRUE(has(e, "'lamniar'")) << e;
-    EXPECT_TRUE(has(e, "laminar artificial laminarArtificial none")) << e;
+    EXPECT_TRUE(has(e, "laminar artificial laminarArtificial laminarWallArtificial none")) << e;
     EXPECT_TRUE(has(e, "did you mean 'laminar'")) << e;
 
     const std::string k = errorOf("kernel wendlandC3;\n");

@@ -42,7 +42,9 @@ struct Tank
     Tank()
     {
         const SphSchemes schemes = SphSchemes::read(
-            Dictionary::parse("soundSpeed { reference flowSpeed; speed 1; coefficient 10; }\n", "system/sphSchemes"));
+            Dictionary::parse("soundSpeed { reference flowSpeed; speed 1; coefficient 10; }\n"
+                              "viscosity { type laminar; }\n",     // no wall friction: only the stage's force
+                              "system/sphSchemes"));
         PhysicalProperties props;
         props.gz = 0;
         solver = std::make_unique<SphSolver>(P, schemes, props, std::vector<std::unique_ptr<BodyMotion>>{});
