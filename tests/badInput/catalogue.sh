@@ -246,9 +246,9 @@ bad_wavemakerUnknownKeyword() {
     expectWhere $WP strokeConventon; expectIn "did you mean 'strokeConvention'"
 }
 bad_sphSchemesUnknownKeyword() {
-    prepare; edit system/sphSchemes 's/^viscosity /viscosty /'
+    prepare; edit system/sphSchemes 's/^freeSurface /freeSurfce /'
     run sphWaveFoam; expectError
-    expectWhere system/sphSchemes viscosty; expectIn "did you mean 'viscosity'"
+    expectWhere system/sphSchemes freeSurfce; expectIn "did you mean 'freeSurface'"
 }
 
 # -- the case as a whole ------------------------------------------------------------------
