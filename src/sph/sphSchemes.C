@@ -33,7 +33,7 @@ const Registry<ViscosityChoice(const ViscosityParameters&)>& viscosities()
         reg.add("laminarArtificial",
                 [=](P v) { return ViscosityChoice{LaminarArtificialViscosity{laminar(v), artificial(v)}}; });
         reg.add("laminarWallArtificial",
-                [=](P v) { return ViscosityChoice{LaminarWallArtificialViscosity{laminar(v), artificial(v)}}; },
+                [](P v) { return ViscosityChoice{LaminarWallArtificialViscosity{v.nu, 0.01 * v.h * v.h, 2.0 * v.alpha * v.c0 * v.h}}; },
                 "laminar; Monaghan & Kos artificial on fluid-wall pairs only");
         reg.add("none", [](P) { return ViscosityChoice{NoViscosity{}}; });
         return reg;
@@ -431,9 +431,9 @@ void SphSchemes::chooseFor(std::size_t particles)
 
 KernelChoice makeKernel(const SphSchemes& s, double h) { return kernels().make(s.kernelName, h); }
 
-ViscosityChoice makeViscosity(const SphSchemes& s, double h, double nu)
+ViscosityChoice makeViscosity(const SphSchemes& s, double h, double nu, double c0)
 {
-    return viscosities().make(s.viscosityName, ViscosityParameters{s.artificialAlpha, h, nu});
+    return viscosities().make(s.viscosityName, ViscosityParameters{s.artificialAlpha, h, nu, c0});
 }
 
 } // namespace swf

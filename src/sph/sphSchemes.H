@@ -154,13 +154,13 @@ struct SphSchemes
 
 // The kernel and viscosity objects for a given h and nu (built once at start).
 KernelChoice makeKernel(const SphSchemes& s, double h);
-ViscosityChoice makeViscosity(const SphSchemes& s, double h, double nu);
+ViscosityChoice makeViscosity(const SphSchemes& s, double h, double nu, double c0);
 
 // The registries of the model families (sphSchemes.C, the one file that maps names to
 // types): one add() line per model.
 struct ViscosityParameters
 {
-    double alpha = 0.01, h = 1, nu = 1e-6;
+    double alpha = 0.01, h = 1, nu = 1e-6, c0 = 0;
 };
 const Registry<KernelChoice(double h)>& kernels();
 const Registry<ViscosityChoice(const ViscosityParameters&)>& viscosities();

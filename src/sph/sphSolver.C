@@ -46,7 +46,7 @@ SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const Ph
     h_ = schemes_.smoothingLengthRatio * dx_;
     eos_ = TaitEquationOfState(props_.rho0, swf::soundSpeed(schemes_, props_));
     kernel_ = makeKernel(schemes_, h_);
-    viscosity_ = makeViscosity(schemes_, h_, props_.nu);
+    viscosity_ = makeViscosity(schemes_, h_, props_.nu, eos_.c0);
     // The neighbour list holds pairs within support + skin and is kept until some
     // particle has moved skin/2: about 20 steps at Mach 0.01 and CFL 0.4.
     skin_ = 0.15 * h_;

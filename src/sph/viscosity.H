@@ -12,7 +12,8 @@
 //   With mu = rho nu the prefactor reduces to 16 nu / (rho_i + rho_j).
 // artificial (Monaghan & Kos 1999), only for approaching pairs (v_ij . r_ij < 0):
 //   Pi_ij = - alpha cbar_ij mu_ij / rhobar_ij,  mu_ij = h (v_ij . r_ij)/(r_ij^2 + 0.01 h^2)
-// laminarWallArtificial: laminar between all pairs, plus the artificial term above between a
+// laminarWallArtificial: laminar between all pairs, plus the artificial term above (with c0 for
+//   cbar_ij) between a
 //   fluid particle and a fixed wall particle only (the tank's walls and floor, the beach; not
 //   a moving body: the flap's motion is what makes the wave, and its run-up along the flap
 //   would be damped), in the manner of DualSPHysics' ViscoBoundFactor. With the dynamic boundary the walls hold the water only
@@ -84,11 +85,19 @@ struct LaminarArtificialViscosity
 struct LaminarWallArtificialViscosity
 {
     static constexpr const char* typeName = "laminarWallArtificial";
-    static constexpr bool needsSoundSpeed = true;
+    static constexpr bool needsSoundSpeed = false;   // c0 for cbar: the densities stay within 1 % of rho0
     static constexpr bool needsWallFlag = true;
-    LaminarViscosity laminar;
-    ArtificialViscosity artificial;
-    double Pi(const PairState& s) const { return laminar.Pi(s) + s.wallJ * artificial.Pi(s); }
+    double nu = 1e-6, eta2 = 0;
+    double wallCoefficient = 0;   // 2 alpha c0 h
+
+    // The laminar and the artificial term over one denominator, so that the pair costs one
+    // division as the laminar term alone does:
+    //   Pi_ij = - (16 nu v_ij.r_ij + 2 alpha c0 h wall_j min(v_ij.r_ij, 0)) / ((rho_i + rho_j)(r_ij^2 + eta^2))
+    double Pi(const PairState& s) const
+    {
+        return -(16.0 * nu * s.vr + wallCoefficient * s.wallJ * std::min(s.vr, 0.0)) /
+               ((s.rhoI + s.rhoJ) * (s.r2 + eta2));
+    }
 };
 
 } // namespace swf

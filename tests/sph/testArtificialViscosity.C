@@ -154,30 +154,34 @@ TEST(ArtificialViscosity, leavesARecedingPairToThePressure)
 }
 
 // laminarWallArtificial: the laminar term between every pair, the artificial term added
-// only where the neighbour is a fixed wall particle (not fluid, not a moving body).
+// only where the neighbour is a fixed wall particle (not fluid, not a moving body), with c0
+// for the mean sound speed; laminar and artificial over one denominator.
 TEST(LaminarWallArtificialViscosity, addsTheArtificialTermOnFluidWallPairsOnly)
 {
-    const double h = 1.33 * dx;
-    const LaminarViscosity laminar{1e-3, 0.01 * h * h};    // a large nu, so that it shows
-    const LaminarWallArtificialViscosity wallFriction{laminar, viscosityFor(h)};
-    const LaminarArtificialViscosity everywhere{laminar, viscosityFor(h)};
+    const double h = 1.33 * dx, alpha = 0.1, nu = 1e-3;    // a large nu, so that it shows
+    const LaminarViscosity laminar{nu, 0.01 * h * h};
+    // The pair's local sound speeds are 40 and 40.6 (IsolatedPair): c0 = their mean.
+    const double c0 = 40.3;
+    const LaminarWallArtificialViscosity wallFriction{nu, 0.01 * h * h, 2.0 * alpha * c0 * h};
+    const LaminarArtificialViscosity everywhere{laminar, viscosityFor(h, alpha)};
     for (const ParticleType second : {ParticleType::fluid, ParticleType::wall, ParticleType::body})
     {
-        const bool boundary = second == ParticleType::wall;
+        const bool wall = second == ParticleType::wall;
         IsolatedPair withFriction(0.5, second), laminarOnly(0.5, second), both(0.5, second);
         withFriction.forces(wallFriction);
         laminarOnly.forces(laminar);
         both.forces(everywhere);
         // Particle 0 is fluid: beside a fluid particle or a body's the laminar term alone,
         // beside a wall particle the laminar and the artificial term.
-        const auto& expected = boundary ? both.nb.f : laminarOnly.nb.f;
-        const auto& other = boundary ? laminarOnly.nb.f : both.nb.f;
-        EXPECT_DOUBLE_EQ(withFriction.nb.f.ax[0], expected.ax[0]) << int(second);
-        EXPECT_DOUBLE_EQ(withFriction.nb.f.az[0], expected.az[0]) << int(second);
+        const auto& expected = wall ? both.nb.f : laminarOnly.nb.f;
+        const auto& other = wall ? laminarOnly.nb.f : both.nb.f;
+        const double scale = std::hypot(expected.ax[0], expected.az[0]);
+        EXPECT_NEAR(withFriction.nb.f.ax[0], expected.ax[0], 1e-12 * scale) << int(second);
+        EXPECT_NEAR(withFriction.nb.f.az[0], expected.az[0], 1e-12 * scale) << int(second);
         // ... and the two differ, so that the comparison means something.
-        EXPECT_GT(std::abs(withFriction.nb.f.ax[0] - other.ax[0]), 1e-6 * std::abs(expected.ax[0])) << int(second);
+        EXPECT_GT(std::abs(withFriction.nb.f.ax[0] - other.ax[0]), 1e-6 * scale) << int(second);
         // The friction decelerates the fluid particle relative to the wall.
-        if (boundary)
+        if (wall)
         {
             const ParticleSet& P = withFriction.P;
             const double u01 = P.u[0] - P.u[1], w01 = P.w[0] - P.w[1];
@@ -186,4 +190,9 @@ TEST(LaminarWallArtificialViscosity, addsTheArtificialTermOnFluidWallPairsOnly)
             EXPECT_LT(dax * u01 + daz * w01, 0.0);
         }
     }
+    // Receding from the wall: the laminar term alone.
+    IsolatedPair receding(-0.5, ParticleType::wall), recedingLaminar(-0.5, ParticleType::wall);
+    receding.forces(wallFriction);
+    recedingLaminar.forces(laminar);
+    EXPECT_NEAR(receding.nb.f.ax[0], recedingLaminar.nb.f.ax[0], 1e-12 * std::abs(recedingLaminar.nb.f.ax[0]));
 }
