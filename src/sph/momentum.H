@@ -15,8 +15,11 @@
 // The viscous term sees the velocity `uv, wv` of each neighbour: the particle's own, or
 // the ghost velocity of a wall treatment that mirrors it (Adami et al. 2012).
 
+#include <cstdint>
+
 #include "gradientCorrection.H"
 #include "pairLoop.H"
+#include "particleSet.H"
 #include "viscosity.H"
 
 namespace swf {
@@ -36,7 +39,7 @@ struct MomentumTerm
     double* ax = nullptr;
     double* az = nullptr;
     double gx = 0, gz = 0;
-    const double* isWall = nullptr;     // 1 for a fixed wall particle, else 0, when the viscosity needs it
+    const std::uint8_t* type = nullptr; // the particle types, when the viscosity needs the wall flag
 
     struct Local
     {
@@ -48,7 +51,7 @@ struct MomentumTerm
         const double* __restrict uv;
         const double* __restrict wv;
         const double* __restrict c;
-        const double* __restrict isWall;
+        const std::uint8_t* __restrict type;
         double pI, rhoI, uvI, wvI, cI;   // pI: pressureFactor of i
         double invRhoI;
         void start(double* s) const
@@ -60,7 +63,7 @@ struct MomentumTerm
             const std::uint32_t j = p.j;
             PairState st{(uvI - uv[j]) * p.ex + (wvI - wv[j]) * p.ez, p.r2, rhoI, rho[j], 0, 0, 0};
             if constexpr (Viscosity::needsSoundSpeed) { st.cI = cI; st.cJ = c[j]; }
-            if constexpr (Viscosity::needsWallFlag) st.wallJ = isWall[j];
+            if constexpr (Viscosity::needsWallFlag) st.wallJ = type[j] == std::uint8_t(ParticleType::wall) ? 1.0 : 0.0;
             if constexpr (splitPressure)
             {
                 // m_j (p_j - p_i)/(rho_i rho_j) = m_j (p_j/rho_j) / rho_i - (m_j/rho_j) (p_i/rho_i)
@@ -80,7 +83,7 @@ struct MomentumTerm
     };
     Local at(std::size_t i) const
     {
-        return {viscosity, pressureFactor, mOverRho, rho, m, uv, wv, c, isWall,
+        return {viscosity, pressureFactor, mOverRho, rho, m, uv, wv, c, type,
                 pressureFactor[i], rho[i], uv[i], wv[i], Viscosity::needsSoundSpeed ? c[i] : 0.0, 1.0 / rho[i]};
     }
     void finish(std::size_t i, const double* s, const CorrectionMatrix& L) const

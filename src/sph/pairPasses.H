@@ -34,14 +34,6 @@ inline void fluidIndicator(const ParticleSet& P, SphFields& f)
     for (std::size_t i = 0; i < P.size(); ++i) f.isFluid[i] = P.type[i] == std::uint8_t(ParticleType::fluid) ? 1.0 : 0.0;
 }
 
-// 1 for fixed wall particles, 0 for fluid and moving bodies: the wall friction's factor.
-inline void wallIndicator(const ParticleSet& P, SphFields& f)
-{
-    f.isWall.resize(P.size());
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < P.size(); ++i) f.isWall[i] = P.type[i] == std::uint8_t(ParticleType::wall) ? 1.0 : 0.0;
-}
-
 // Kernel sums (physics.md eqs. 14-16): V_i, N_i and, with the Shepard filter, rho^_i.
 // With cached gradient factors it also stores F_ij of every pair in f.pairGradFactor.
 // Returns the largest N over fluid particles.
@@ -141,7 +133,6 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
         else pOverRho2[i] = P.p[i] / (P.rho[i] * P.rho[i]);
     }
     if constexpr (Diffusion::enabled) fluidIndicator(P, f);
-    if constexpr (Viscosity::needsWallFlag) wallIndicator(P, f);
     if constexpr (Diffusion::needsDensityGradient)
     {
         // <grad rho>^L of every particle, renormalised wherever M is well conditioned.
@@ -179,7 +170,7 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
                                            f.az.data(),
                                            gx,
                                            gz,
-                                           f.isWall.data()};
+                                           P.type.data()};
     const DensityDiffusionTerm<Diffusion> diffusive{diffusion,       P.rho.data(),    f.V.data(),
                                                     z,               f.isFluid.data(), f.gradRhoX.data(),
                                                     f.gradRhoZ.data(), f.drhodt.data()};

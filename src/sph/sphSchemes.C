@@ -231,14 +231,15 @@ SphSchemes SphSchemes::read(const Dictionary& d)
     // The default preset: laminar, with the artificial term on fluid-wall pairs (alpha 0.1), a
     // wall friction that stops the slip along the walls in still water (docs/validation.md,
     // "Still water: the walls' slip"); the paper's laminar viscosity in the paper preset.
+    constexpr double wallFrictionAlpha = 0.1;
     s.viscosityName = modelType(d, "viscosity", viscosities().names(), paper ? "laminar" : "laminarWallArtificial");
-    if (s.viscosityName == "laminarWallArtificial") s.artificialAlpha = 0.1;
+    if (s.viscosityName == "laminarWallArtificial") s.artificialAlpha = wallFrictionAlpha;
     if (d.found("viscosity"))
     {
         const Dictionary& sd = d.subDict("viscosity");
         if (s.viscosityName == "laminarWallArtificial")
         {
-            s.artificialAlpha = sd.getOrDefault<double>("alpha", 0.1);
+            s.artificialAlpha = sd.getOrDefault<double>("alpha", wallFrictionAlpha);
             if (!(s.artificialAlpha > 0)) sd.error("alpha", "must be positive");
         }
         else if (s.viscosityName == "artificial" || s.viscosityName == "laminarArtificial")

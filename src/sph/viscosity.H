@@ -1,10 +1,10 @@
 #pragma once
 // Viscous term Pi_ij of the momentum equation (physics.md eq. 12), chosen in system/sphSchemes:
 //
-//   viscosity { type laminar; }                        // default
+//   viscosity { type laminar; }                        // the paper preset's
 //   viscosity { type laminarArtificial; alpha 0.01; }  // laminar plus Monaghan-Kos artificial
 //   viscosity { type artificial; alpha 0.01; }         // artificial only
-//   viscosity { type laminarWallArtificial; alpha 0.1; }  // laminar; artificial on fluid-wall pairs only
+//   viscosity { type laminarWallArtificial; alpha 0.1; }  // the default preset's: artificial on fluid-wall pairs only
 //   viscosity { type none; }
 //
 // laminar (Monaghan 2005 / Cleary, 2-D, harmonic mean of mu_i = rho_i nu):
@@ -12,17 +12,16 @@
 //   With mu = rho nu the prefactor reduces to 16 nu / (rho_i + rho_j).
 // artificial (Monaghan & Kos 1999), only for approaching pairs (v_ij . r_ij < 0):
 //   Pi_ij = - alpha cbar_ij mu_ij / rhobar_ij,  mu_ij = h (v_ij . r_ij)/(r_ij^2 + 0.01 h^2)
-// laminarWallArtificial: laminar between all pairs, plus the artificial term above (with c0 for
-//   cbar_ij) between a
-//   fluid particle and a fixed wall particle only (the tank's walls and floor, the beach; not
-//   a moving body: the flap's motion is what makes the wave, and its run-up along the flap
-//   would be damped), in the manner of DualSPHysics' ViscoBoundFactor. With the dynamic boundary the walls hold the water only
-//   through the pressure: nothing resists its slip along a wall, and where the wall does not
-//   lie on the fluid's lattice (the 1:2.5 beach) the pressure term's discretisation error has
-//   a part along the wall that drives the adjacent row up the slope in still water
-//   (docs/validation.md, "The tank at rest"). The friction damps that slip; away from the
-//   walls nothing changes, and the orbital motion of a deep-water wave at the bottom is
-//   e^(-kd) of that at the surface.
+// laminarWallArtificial: laminar between all pairs, plus the artificial term above, with c0 for
+//   cbar_ij, between a fluid particle and a fixed wall particle only (the tank's walls and
+//   floor, the beach; not a moving body: the flap's motion makes the wave, and the run-up
+//   along its face would be damped), in the manner of DualSPHysics' ViscoBoundFactor. With
+//   the dynamic boundary the walls hold the water only through the pressure, and nothing
+//   resists its slip along a wall: in still water the part of the pressure term's
+//   discretisation error along the side walls drives it (docs/validation.md, "Still water:
+//   the walls' slip": 1.15 % of sqrt(g d) without, 0.45 % with alpha 0.1). It does not stop
+//   the current up the sloping beach ("The tank at rest"). Away from the walls nothing
+//   changes; a deep-water wave's orbital motion at the floor is e^(-kd) of the surface's.
 // nu comes from constant/transportProperties.
 
 #include <cmath>
@@ -35,7 +34,7 @@ struct PairState
     double r2;        // r_ij^2
     double rhoI, rhoJ;
     double cI, cJ;    // local sound speeds
-    double wallJ = 0;       // 1 when j is a fixed wall particle, else 0 (only where needsWallFlag)
+    double wallJ = 0; // 1 when j is a fixed wall particle, else 0 (only where needsWallFlag)
 };
 
 struct NoViscosity
