@@ -37,7 +37,7 @@ if [ ${#runs[@]} -eq 0 ]; then
         "quintic-R25:25:kernel quintic; smoothingLengthRatio 1.33;"
         "gradientCorrection-R25:25:kernelGradientCorrection { type bonetLok; pressureGradient split; supportMeasure moments; fullSupportFraction 0.9; blendFraction 0.1; }"
         "gradientCorrection-R40:40:kernelGradientCorrection { type bonetLok; pressureGradient split; supportMeasure moments; fullSupportFraction 0.9; blendFraction 0.1; }"
-        "c0flow10-R25:25:soundSpeed { reference flowSpeed; speed 1.57; coefficient 10; } timeStep { CFL 0.4; velocity maxSpeed; }"
+        "c0celerity40-R25:25:soundSpeed { reference waveCelerity; coefficient 40; }"
     )
 fi
 bin="${SWF_BUILD_DIR:-$root/build}/bin"

@@ -322,11 +322,19 @@ SphSchemes SphSchemes::read(const Dictionary& d)
         sd.checkNoUnknownKeys();
     }
 
-    // Sound speed and time step.
+    // Sound speed and time step. The paper: c0 = 40 x the wave celerity, the time step from
+    // c0 + celerity. The default: c0 = 10 sqrt(g d) (the classic weakly compressible ratio,
+    // the largest flow speed of a wave tank being of the order of the shallow-water
+    // celerity; the hydrostatic compression rho g d / (rho c0^2) is then 1 %), the time step
+    // from c0 + the largest speed: the same waves at the gauge with less decay along the tank
+    // in 62 % of the steps (docs/validation.md, the ablation at lambda/50).
+    s.soundSpeed.reference = paper ? "waveCelerity" : "waterDepth";
+    s.soundSpeed.coefficient = paper ? 40.0 : 10.0;
     if (d.found("soundSpeed"))
     {
         const Dictionary& sd = d.subDict("soundSpeed");
-        s.soundSpeed.reference = sd.getWordOrDefault("reference", {"waveCelerity", "flowSpeed"}, "waveCelerity");
+        s.soundSpeed.reference =
+            sd.getWordOrDefault("reference", {"waterDepth", "waveCelerity", "flowSpeed"}, s.soundSpeed.reference);
         s.soundSpeed.coefficient =
             sd.getOrDefault<double>("coefficient", s.soundSpeed.reference == "waveCelerity" ? 40.0 : 10.0);
         if (s.soundSpeed.reference == "flowSpeed")
@@ -337,17 +345,16 @@ SphSchemes SphSchemes::read(const Dictionary& d)
         if (!(s.soundSpeed.coefficient > 0)) sd.error("coefficient", "must be positive");
         sd.checkNoUnknownKeys();
     }
+    // The time step's velocity follows the sound speed's reference unless timeStep names it.
+    s.timeStep.velocity = s.soundSpeed.reference == "waveCelerity" ? "waveCelerity" : "maxSpeed";
     if (d.found("timeStep"))
     {
         const Dictionary& sd = d.subDict("timeStep");
         s.timeStep.CFL = sd.getOrDefault<double>("CFL", 0.4);
-        s.timeStep.velocity = sd.getWordOrDefault("velocity", {"waveCelerity", "maxSpeed"},
-                                                  s.soundSpeed.reference == "waveCelerity" ? "waveCelerity" : "maxSpeed");
+        s.timeStep.velocity = sd.getWordOrDefault("velocity", {"waveCelerity", "maxSpeed"}, s.timeStep.velocity);
         if (!(s.timeStep.CFL > 0 && s.timeStep.CFL <= 1)) sd.error("CFL", "must be in (0, 1]");
         sd.checkNoUnknownKeys();
     }
-    else if (s.soundSpeed.reference != "waveCelerity")
-        s.timeStep.velocity = "maxSpeed";
 
     if (d.found("checks"))
     {

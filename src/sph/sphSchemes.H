@@ -19,9 +19,12 @@
 //   wallTreatment   { type dynamic; clampDensity no; }  // dynamic (paper: continuity + EOS) | adami (Adami, Hu & Adams 2012)
 //                                                       // | mdbc (English et al. 2022; clampDensity, slip noSlip | freeSlip: mdbcWall.H)
 //   timeIntegration { type symplectic; }                // | predictorCorrector (the paper, eq. 18)
-//   soundSpeed      { reference waveCelerity; coefficient 40; }              // reference: waveCelerity | flowSpeed
+//   soundSpeed      { reference waterDepth; coefficient 10; }   // reference: waterDepth | waveCelerity | flowSpeed
+//                                   // waterDepth: c0 = coefficient sqrt(g d), d the waterDepth of constant/waveProperties
+//                                   // (default, coefficient 10); waveCelerity: coefficient x lambda/T (paper, 40);
 //                                   // flowSpeed needs `speed <m/s>;` (largest expected flow speed, classic coefficient 10)
-//   timeStep        { CFL 0.4; velocity waveCelerity; }                      // velocity: waveCelerity (paper) | maxSpeed
+//   timeStep        { CFL 0.4; velocity maxSpeed; }            // velocity: maxSpeed (default) | waveCelerity (paper;
+//                                   // the default too when soundSpeed's reference is waveCelerity)
 //   checks          { densityRange (0.8 1.2); }     // a density outside rho0*(min max) stops the run
 //   neighbourList   { cacheGradientFactors auto; }  // | yes | no: less than half the memory, slower (gradientFactors.H)
 //
@@ -39,7 +42,9 @@
 // lambda/50: docs/validation.md, the ablation), no free-surface velocity correction (it damps
 // the waves along the tank: 43 % of the height lost over 3 wavelengths at lambda/25), and
 // no gradient correction or shifting (their truncated supports below the free surface
-// grow spurious velocities in still water). Any entry overrides its preset; an absent entry takes
+// grow spurious velocities in still water), and c0 = 10 sqrt(g d) with the time step from
+// the largest speed (the waves of 40 x celerity at the gauge, less decay along the tank, 38 %
+// fewer steps). Any entry overrides its preset; an absent entry takes
 // the preset's choice; `type none` builds nothing.
 
 #include <memory>
@@ -104,15 +109,15 @@ struct DensityReinitialisationScheme
 
 struct SoundSpeedScheme
 {
-    std::string reference = "waveCelerity";   // waveCelerity | flowSpeed
-    double coefficient = 40;
+    std::string reference = "waterDepth";     // waterDepth | waveCelerity | flowSpeed
+    double coefficient = 10;
     double speed = 0;                         // for flowSpeed
 };
 
 struct TimeStepScheme
 {
     double CFL = 0.4;
-    std::string velocity = "waveCelerity";    // waveCelerity | maxSpeed
+    std::string velocity = "maxSpeed";        // maxSpeed | waveCelerity
 };
 
 // The member values below only initialise the object: read() sets every choice from the

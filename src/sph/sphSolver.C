@@ -26,6 +26,14 @@ bool needsSoundSpeed(const ViscosityChoice& v)
 
 double soundSpeed(const SphSchemes& s, const PhysicalProperties& props)
 {
+    if (s.soundSpeed.reference == "waterDepth")
+    {
+        if (!(props.stillWaterLevel > 0))
+            fatal("soundSpeed: reference waterDepth (the default preset's) needs the waterDepth of a wavemaker in "
+                  "constant/waveProperties; for a case without waves use soundSpeed { reference flowSpeed; speed "
+                  "<largest expected speed, e.g. sqrt(g d)>; coefficient 10; } in system/sphSchemes");
+        return s.soundSpeed.coefficient * std::sqrt(std::hypot(props.gx, props.gz) * props.stillWaterLevel);
+    }
     if (s.soundSpeed.reference == "waveCelerity")
     {
         if (!(props.waveCelerity > 0))

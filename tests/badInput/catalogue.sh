@@ -91,9 +91,10 @@ bad_timePrecisionTooSmall() {
     checkOneTimePerFolder 11
 }
 # writeControl timeStep: the write times are not known in advance; raised at the write.
+# (8 steps of the default's dt = 0.4 h / c0 = 8e-4 s at rest.)
 bad_timePrecisionTooSmallTimeStep() {
     prepare
-    edit $CD 's/^startFrom .*/startFrom startTime;/' 's/^endTime .*/endTime 0.004;/' \
+    edit $CD 's/^startFrom .*/startFrom startTime;/' 's/^endTime .*/endTime 0.0064;/' \
         's/^writeControl .*/writeControl timeStep;/' 's/^writeInterval .*/writeInterval 1;/' \
         's/^timePrecision .*/timePrecision 1;/'
     run sphWaveFoam; expectStatus 0; allowChanges

@@ -3,10 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <variant>
 
 #include "sphSchemes.H"
+#include "sphSolver.H"
 
 using namespace swf;
 
@@ -93,6 +95,43 @@ TEST(SphSchemes, presets)
     EXPECT_THROW(read("kernelGradientCorrection { type bonetLok; supportMeasure moment; }\n"), std::exception);
     EXPECT_TRUE(std::holds_alternative<BonetLokCorrection>(
         read("kernelGradientCorrection { type bonetLok; pressureGradient symmetric; }\n").gradientCorrection));
+}
+
+TEST(SphSchemes, soundSpeedAndTimeStep)
+{
+    // The default: c0 = 10 sqrt(g d) from the wavemaker's waterDepth, the time step from the
+    // largest speed; the paper: 40 x the wave celerity, the time step from the celerity.
+    PhysicalProperties props;
+    props.gz = -9.81;
+    props.stillWaterLevel = 0.25;
+    props.waveCelerity = 0.625;
+    const SphSchemes deflt = read("");
+    EXPECT_EQ(deflt.soundSpeed.reference, "waterDepth");
+    EXPECT_EQ(deflt.timeStep.velocity, "maxSpeed");
+    EXPECT_NEAR(soundSpeed(deflt, props), 10 * std::sqrt(9.81 * 0.25), 1e-12);
+    const SphSchemes paper = read("preset paper;\n");
+    EXPECT_EQ(paper.timeStep.velocity, "waveCelerity");
+    EXPECT_NEAR(soundSpeed(paper, props), 40 * 0.625, 1e-12);
+    // An entry overrides its preset; the time step follows the reference unless named.
+    const SphSchemes celerity = read("soundSpeed { reference waveCelerity; }\n");
+    EXPECT_EQ(celerity.timeStep.velocity, "waveCelerity");
+    EXPECT_NEAR(soundSpeed(celerity, props), 40 * 0.625, 1e-12);
+    EXPECT_EQ(read("preset paper;\nsoundSpeed { reference waterDepth; }\n").timeStep.velocity, "maxSpeed");
+    EXPECT_EQ(read("timeStep { velocity waveCelerity; }\n").timeStep.velocity, "waveCelerity");
+    EXPECT_NEAR(soundSpeed(read("soundSpeed { reference waterDepth; coefficient 20; }\n"), props),
+                20 * std::sqrt(9.81 * 0.25), 1e-12);
+    EXPECT_NEAR(soundSpeed(read("soundSpeed { reference flowSpeed; speed 2; }\n"), props), 20, 1e-12);
+    // Without a wavemaker the default's reference has no depth: the message says what to write.
+    props.stillWaterLevel = 0;
+    try
+    {
+        soundSpeed(deflt, props);
+        ADD_FAILURE() << "no error without a waterDepth";
+    }
+    catch (const FatalError& e)
+    {
+        EXPECT_TRUE(has(e.what(), "reference flowSpeed")) << e.what();
+    }
 }
 
 TEST(SphSchemes, unknownModelNameListsTheValidOnes)
