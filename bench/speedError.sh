@@ -8,7 +8,8 @@
 #
 #   RUN   name:resolution:"sphSchemes lines"   (default: the study below: the default
 #         preset at five resolutions, then one choice changed at a time at lambda/25,
-#         and the blended gradient correction at lambda/40)
+#         the blended gradient correction at lambda/40, and the former sound speed
+#         40 x celerity at lambda/25)
 # Writes DIR/speedError.csv, DIR/speedError.md and DIR/speedError.png (error against
 # wall time, one point per run, the Pareto front marked).
 #------------------------------------------------------------------------------
