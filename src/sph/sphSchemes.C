@@ -326,8 +326,8 @@ SphSchemes SphSchemes::read(const Dictionary& d)
     // c0 + celerity. The default: c0 = 10 sqrt(g d) (the classic weakly compressible ratio,
     // the largest flow speed of a wave tank being of the order of the shallow-water
     // celerity; the hydrostatic compression rho g d / (rho c0^2) is then 1 %), the time step
-    // from c0 + the largest speed: the same waves at the gauge with less decay along the tank
-    // in 62 % of the steps (docs/validation.md, the ablation at lambda/50).
+    // from c0 + the largest speed: the same waves at the gauge in 62 % of the steps
+    // (docs/validation.md, the sound speed's section).
     s.soundSpeed.reference = paper ? "waveCelerity" : "waterDepth";
     s.soundSpeed.coefficient = paper ? 40.0 : 10.0;
     if (d.found("soundSpeed"))

@@ -45,8 +45,8 @@
 // grow spurious velocities in still water), and c0 = 10 sqrt(g d) with the time step from
 // the largest speed (Monaghan 1994's c0 >= 10 x the largest flow speed, which in a wave tank
 // is of the order of the shallow-water celerity sqrt(g d); DualSPHysics writes it as
-// coefsound x sqrt(g h_swl): the waves of 40 x celerity at the gauge, less decay along the
-// tank, 38 % fewer steps, docs/validation.md). Any entry overrides its preset; an absent entry takes
+// coefsound x sqrt(g h_swl): the waves of 40 x celerity at the gauge within a run's
+// scatter, 38 % fewer steps, docs/validation.md). Any entry overrides its preset; an absent entry takes
 // the preset's choice; `type none` builds nothing.
 
 #include <memory>
