@@ -328,13 +328,12 @@ SphSchemes SphSchemes::read(const Dictionary& d)
     // celerity; the hydrostatic compression rho g d / (rho c0^2) is then 1 %), the time step
     // from c0 + the largest speed: the same waves at the gauge in 62 % of the steps
     // (docs/validation.md, the sound speed's section).
-    s.soundSpeed.reference = paper ? "waveCelerity" : "waterDepth";
-    s.soundSpeed.coefficient = paper ? 40.0 : 10.0;
-    if (d.found("soundSpeed"))
+    // The preset picks the reference; the coefficient follows it unless given (one rule for
+    // both, an absent entry reading as an empty one).
     {
-        const Dictionary& sd = d.subDict("soundSpeed");
-        s.soundSpeed.reference =
-            sd.getWordOrDefault("reference", {"waterDepth", "waveCelerity", "flowSpeed"}, s.soundSpeed.reference);
+        const Dictionary& sd = d.subDictOrEmpty("soundSpeed");
+        s.soundSpeed.reference = sd.getWordOrDefault("reference", {"waterDepth", "waveCelerity", "flowSpeed"},
+                                                     paper ? "waveCelerity" : "waterDepth");
         s.soundSpeed.coefficient =
             sd.getOrDefault<double>("coefficient", s.soundSpeed.reference == "waveCelerity" ? 40.0 : 10.0);
         if (s.soundSpeed.reference == "flowSpeed")
@@ -343,7 +342,7 @@ SphSchemes SphSchemes::read(const Dictionary& d)
             if (!(s.soundSpeed.speed > 0)) sd.error("speed", "must be positive");
         }
         if (!(s.soundSpeed.coefficient > 0)) sd.error("coefficient", "must be positive");
-        sd.checkNoUnknownKeys();
+        if (d.found("soundSpeed")) sd.checkNoUnknownKeys();
     }
     // The time step's velocity follows the sound speed's reference unless timeStep names it.
     s.timeStep.velocity = s.soundSpeed.reference == "waveCelerity" ? "waveCelerity" : "maxSpeed";
