@@ -6,12 +6,18 @@
 
 namespace swf {
 
-void AdamiWall::apply(SphSolver& solver) const
+void AdamiWall::apply(SphSolver& solver, BoundarySet set) const
 {
     ParticleSet& P = solver.particlesForUpdate();
     SphFields& f = solver.fieldsForUpdate();
-    std::copy(P.u.begin(), P.u.end(), f.uVisc.begin());
-    std::copy(P.w.begin(), P.w.end(), f.wVisc.begin());
+    // The fluid and this set's particles show their own velocity until the extrapolation
+    // mirrors it; another set's (the other treatment's of wallsAndBodies.H) are its own.
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.type[i] == std::uint8_t(ParticleType::fluid) || inBoundarySet(set, P.type[i]))
+        {
+            f.uVisc[i] = P.u[i];
+            f.wVisc[i] = P.w[i];
+        }
     const auto& bodies = solver.bodies();
     const double t = solver.bodyTime();
     const auto bodyAcceleration = [&](std::size_t i, double& ax, double& az) {
@@ -28,7 +34,7 @@ void AdamiWall::apply(SphSolver& solver) const
     };
     const PhysicalProperties& props = solver.properties();
     std::visit([&](const auto& kernel) {
-        extrapolateWallPressure(kernel, solver.neighbours(), P, f, solver.eos(), props.gx, props.gz, bodyAcceleration);
+        extrapolateWallPressure(kernel, solver.neighbours(), P, f, solver.eos(), props.gx, props.gz, bodyAcceleration, set);
     }, solver.kernel());
 }
 

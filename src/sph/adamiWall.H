@@ -62,10 +62,12 @@ struct AdamiWallSums
     }
 };
 
-// aBody(i, ax, az): acceleration of boundary particle i (zero for fixed walls).
+// aBody(i, ax, az): acceleration of boundary particle i (zero for fixed walls). Only the
+// boundary particles of `set` are written.
 template<class Kernel, class BodyAcceleration>
 void extrapolateWallPressure(const Kernel& kernel, const NeighbourList& nl, ParticleSet& P, SphFields& f,
-                             const TaitEquationOfState& eos, double gx, double gz, const BodyAcceleration& aBody)
+                             const TaitEquationOfState& eos, double gx, double gz, const BodyAcceleration& aBody,
+                             BoundarySet set = BoundarySet::all)
 {
     const std::size_t n = P.size();
     if (f.uVisc.size() != n || f.wVisc.size() != n)
@@ -79,11 +81,11 @@ void extrapolateWallPressure(const Kernel& kernel, const NeighbourList& nl, Part
             nb.evaluate<KernelValues::value>(kernel, P.x.data(), P.z.data());
             sumPairs<false>(nb, P.x.data(), P.z.data(), IdentityCorrection{}, adami);
         },
-        [&](std::size_t i) { return P.type[i] != std::uint8_t(ParticleType::fluid); });
+        [&](std::size_t i) { return inBoundarySet(set, P.type[i]); });
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (P.type[i] == std::uint8_t(ParticleType::fluid)) continue;
+        if (!inBoundarySet(set, P.type[i])) continue;
         const double* s = sums.data() + 6 * i;
         const double sumW = s[0];
         if (sumW > 0)
@@ -112,7 +114,7 @@ public:
     std::string typeName() const override { return "adami"; }
     bool integratesDensity() const override { return false; }
     bool ghostVelocities() const override { return true; }
-    void apply(SphSolver& solver) const override;
+    void apply(SphSolver& solver, BoundarySet set) const override;
 };
 
 } // namespace swf

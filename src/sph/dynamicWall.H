@@ -27,7 +27,7 @@ public:
     {
         return std::string("dynamic, density ") + (clampDensity_ ? "clamped at >= rho0" : "not clamped");
     }
-    void apply(SphSolver& solver) const override
+    void apply(SphSolver& solver, BoundarySet set) const override
     {
         ParticleSet& P = solver.particlesForUpdate();
         const TaitEquationOfState& eos = solver.eos();
@@ -35,7 +35,7 @@ public:
         const bool clamp = clampDensity_;
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < P.size(); ++i)
-            if (P.type[i] != std::uint8_t(ParticleType::fluid))
+            if (inBoundarySet(set, P.type[i]))
             {
                 if (clamp) P.rho[i] = std::max(P.rho[i], rho0);
                 P.p[i] = eos.pressure(P.rho[i]);

@@ -118,9 +118,11 @@ struct MdbcGhostNodes
 // with freeSlip v~_b (f.uVisc, f.wVisc), with mirroredVelocity v^_b (f.uDiv, f.wDiv; each
 // pair sized n, the fluid's own velocity for fluid particles). P must be sorted by
 // `cells`, with no particle moved since by more than (cells.cellSize() - support) / 2.
+// Only the boundary particles of `set` are written.
 template<class Kernel, class GhostNode>
 void extrapolateMdbcDensity(const Kernel& kernel, const CellList& cells, ParticleSet& P, SphFields& f,
-                            const TaitEquationOfState& eos, const MdbcParameters& m, const GhostNode& ghostNode)
+                            const TaitEquationOfState& eos, const MdbcParameters& m, const GhostNode& ghostNode,
+                            BoundarySet set = BoundarySet::all)
 {
     const std::size_t n = P.size();
     const double support = kernel.support(), support2 = support * support, rTiny = 1e-12 * kernel.h;
@@ -161,6 +163,7 @@ void extrapolateMdbcDensity(const Kernel& kernel, const CellList& cells, Particl
             }
             continue;
         }
+        if (!inBoundarySet(set, type[i])) continue;
         double xg = 0, zg = 0;
         ghostNode(i, xg, zg);
         const int c = cells.cellOf(xg, zg), cx = c % nx, cz = c / nx;
@@ -243,7 +246,7 @@ public:
     bool continuitySeesGhostVelocity() const override { return m_.mirroredVelocity; }
     bool needsGhostOffsets() const override { return true; }
     std::string describe() const override;
-    void apply(SphSolver& solver) const override;
+    void apply(SphSolver& solver, BoundarySet set) const override;
     const MdbcParameters& parameters() const { return m_; }
 
 private:

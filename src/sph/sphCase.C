@@ -120,7 +120,7 @@ SphCase::SphCase(const std::filesystem::path& dir, const Communicator* comm) : c
     else
     {
         particles = readParticleTime(caseDir, runTime->startTimeName(), &t);
-        if (schemes.wallTreatment->needsGhostOffsets()) readGhostOffsets(ghostOffsetFile(), particles);
+        if (schemes.wallTreatment->needsGhostOffsetsFor(particles)) readGhostOffsets(ghostOffsetFile(), particles);
     }
     schemes.chooseFor(domain ? std::size_t(domain->comm().sum(std::int64_t(particles.size()))) : particles.size());
     const auto timeFile = caseDir / runTime->startTimeName() / "uniform" / "time";
@@ -239,7 +239,8 @@ void SphCase::readParallel(const Communicator& comm, double& t)
     }
     agreeOnError(comm, error);
     broadcastSetData(comm, particles);
-    if (schemes.wallTreatment->needsGhostOffsets())
+    // Every rank reads them if any rank's particles need them: particles change ranks.
+    if (comm.sum(std::int64_t(schemes.wallTreatment->needsGhostOffsetsFor(particles))) > 0)
     {
         // Each rank takes its own particles' offsets from the file of the whole case.
         const auto total = std::size_t(comm.sum(std::int64_t(particles.size())));

@@ -5,6 +5,7 @@
 #include "adamiWall.H"
 #include "dynamicWall.H"
 #include "mdbcWall.H"
+#include "wallsAndBodies.H"
 
 namespace swf {
 
@@ -239,7 +240,14 @@ SphSchemes SphSchemes::read(const Dictionary& d)
                                                 paper ? "numberDensity" : "constant");
     s.massRule = mass == "constant" ? MassRule::constant : MassRule::numberDensity;
 
-    s.gradientCorrection = selectModel(d, "kernelGradientCorrection", gradientCorrections(), paper ? "bonetLok" : "none");
+    // The default preset: the continuity equation corrected alone (gradientCorrection.H),
+    // which takes the default's first-order loss from the waves (docs/validation.md, "The
+    // energy budget, and the continuity equation corrected alone"); the paper: both equations.
+    if (!paper && !d.found("kernelGradientCorrection"))
+        s.gradientCorrection = gradientCorrections().make(
+            "bonetLok", Dictionary::parse("type bonetLok;\napply continuity;\n", "the default preset's kernelGradientCorrection"));
+    else
+        s.gradientCorrection = selectModel(d, "kernelGradientCorrection", gradientCorrections(), "bonetLok");
 
     // The default preset: laminar, with the artificial term on fluid-wall pairs (alpha 0.1), a
     // wall friction that stops the slip along the walls in still water (docs/validation.md,
@@ -310,12 +318,22 @@ SphSchemes SphSchemes::read(const Dictionary& d)
         d.error("shifting", "shifting that spares the free surface needs free-surface detection: add "
                             "freeSurface { type neighbourCount; }, or set shiftFreeSurface yes");
 
-    s.wallTreatment = selectModel(d, "wallTreatment", wallTreatments(), "dynamic");
     // The dynamic wall's density clamp: the paper's (and DualSPHysics') yes in the paper
     // preset; no in the default, so that a decelerating flap holds its water
     // (docs/validation.md, the ablation).
-    if (s.wallTreatment->typeName() == "dynamic" && !d.subDictOrEmpty("wallTreatment").found("clampDensity"))
-        s.wallTreatment = std::make_shared<const DynamicWall>(paper);
+    const auto presetClamp = [paper](std::shared_ptr<const WallTreatment> w, const Dictionary& sd) {
+        if (w->typeName() == "dynamic" && !sd.found("clampDensity"))
+            w = std::make_shared<const DynamicWall>(paper);
+        return w;
+    };
+    // A treatment of the moving bodies' own (wallsAndBodies.H), read first so that the
+    // walls' entry knows the keyword.
+    const Dictionary& walls = d.subDictOrEmpty("wallTreatment");
+    std::shared_ptr<const WallTreatment> bodies;
+    if (walls.found("bodies"))
+        bodies = presetClamp(selectModel(walls, "bodies", wallTreatments(), "dynamic"), walls.subDict("bodies"));
+    s.wallTreatment = presetClamp(selectModel(d, "wallTreatment", wallTreatments(), "dynamic"), walls);
+    if (bodies) s.wallTreatment = std::make_shared<const WallsAndBodies>(s.wallTreatment, bodies);
     s.timeIntegration =
         selectModel(d, "timeIntegration", timeIntegrators(), paper ? "predictorCorrector" : "symplectic");
 

@@ -18,6 +18,7 @@
 //   shifting        { type xu; coefficient 0.04; shiftFreeSurface no; }     // | none
 //   wallTreatment   { type dynamic; clampDensity no; }  // dynamic (paper: continuity + EOS) | adami (Adami, Hu & Adams 2012)
 //                                                       // | mdbc (English et al. 2022; clampDensity, slip noSlip | freeSlip: mdbcWall.H)
+//                                                       // bodies { type mdbc; ... }: the moving bodies' own (wallsAndBodies.H)
 //   timeIntegration { type symplectic; }                // | predictorCorrector (the paper, eq. 18)
 //   soundSpeed      { reference waterDepth; coefficient 10; }   // reference: waterDepth | waveCelerity | flowSpeed
 //                                   // waterDepth: c0 = coefficient sqrt(g d), d the waterDepth of constant/waveProperties

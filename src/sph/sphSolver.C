@@ -69,7 +69,7 @@ SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const Ph
     }
     f_.resize(P_.size(), schemes_.wallTreatment->ghostVelocities(), needsSoundSpeed(viscosity_),
               schemes_.wallTreatment->continuitySeesGhostVelocity());
-    if (schemes_.wallTreatment->needsGhostOffsets() && (!P_.hasGhostOffsets() || P_.ghostOffsetX.size() != P_.size()))
+    if (schemes_.wallTreatment->needsGhostOffsetsFor(P_) && (!P_.hasGhostOffsets() || P_.ghostOffsetX.size() != P_.size()))
         fatal("wallTreatment " + schemes_.wallTreatment->typeName() + " needs the ghost-node offsets of the boundary "
               "particles (<case>/0/ghostOffset, written by blockParticles): rerun blockParticles");
 

@@ -9,13 +9,37 @@
 // Each type is one class and one line of the registry in sphSchemes.C. The solver asks
 // it two questions when it builds the step and runs apply() as the `boundary` part of
 // every evaluation of the rates, after the fluid's pressure and before the forces.
+//
+// A moving body may take a treatment of its own (wallsAndBodies.H):
+//
+//   wallTreatment { type dynamic; clampDensity no; bodies { type mdbc; clampDensity no; } }
+//
+// each treatment then applies to its own set of boundary particles (BoundarySet).
 
+#include <cstdint>
 #include <memory>
 #include <string>
+
+#include "particleSet.H"
 
 namespace swf {
 
 class SphSolver;
+
+// The boundary particles a treatment applies to: all of them, the fixed walls' or the
+// moving bodies' (ParticleType wall / body).
+enum class BoundarySet : std::uint8_t { all, walls, bodies };
+
+// Boundary particle of type `type` in `set` (never a fluid particle).
+inline bool inBoundarySet(BoundarySet set, std::uint8_t type)
+{
+    switch (set)
+    {
+        case BoundarySet::walls: return type == std::uint8_t(ParticleType::wall);
+        case BoundarySet::bodies: return type == std::uint8_t(ParticleType::body);
+        default: return type != std::uint8_t(ParticleType::fluid);
+    }
+}
 
 class WallTreatment
 {
@@ -34,8 +58,13 @@ public:
     // The boundary particles need their ghost-node offsets (ParticleSet::ghostOffsetX/Z,
     // read from <time>/ghostOffset: ghostOffsetField.H).
     virtual bool needsGhostOffsets() const { return false; }
-    // Density and pressure (and ghost velocity) of the boundary particles.
-    virtual void apply(SphSolver& solver) const = 0;
+    // The same for these particles: a treatment of one set (wallsAndBodies.H) needs nothing
+    // in a case without particles of that set.
+    virtual bool needsGhostOffsetsFor(const ParticleSet&) const { return needsGhostOffsets(); }
+    // Density and pressure (and ghost velocity) of the boundary particles of `set`; the
+    // others are left as they are.
+    virtual void apply(SphSolver& solver, BoundarySet set) const = 0;
+    void apply(SphSolver& solver) const { apply(solver, BoundarySet::all); }
     // One line for the log.
     virtual std::string describe() const { return typeName(); }
 };

@@ -3,7 +3,7 @@ swf_add_test(testSph
           testFreeSurface.C testShifting.C testSphSchemes.C testFlapWavemaker.C
           testGradientFactors.C testForces.C testTimeIntegration.C testStages.C
           testAdamiWall.C testArtificialViscosity.C testWallDensityClamp.C testMassRule.C
-          testWendlandForces.C testDensityDiffusion.C testMdbcWall.C
+          testWendlandForces.C testDensityDiffusion.C testMdbcWall.C testWallsAndBodies.C
   LIBS swfSph)
 
 # tests/CMakeLists.txt does not list blockParticles among its folders (yet): add the

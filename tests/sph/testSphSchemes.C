@@ -71,13 +71,23 @@ TEST(SphSchemes, presets)
     EXPECT_EQ(paper.wallTreatment->describe(), "dynamic, density clamped at >= rho0");
     EXPECT_EQ(read("wallTreatment { type dynamic; clampDensity yes; }\n").wallTreatment->describe(),
               "dynamic, density clamped at >= rho0");
+    // The moving bodies take the walls' treatment unless `bodies` names one (wallsAndBodies.H).
+    EXPECT_EQ(read("wallTreatment { type dynamic; clampDensity no; bodies { type mdbc; clampDensity yes; } }\n")
+                  .wallTreatment->describe(),
+              "dynamic, density not clamped; bodies: mdbc, density clamped at >= rho0, noSlip, boundary velocity wall, "
+              "Shepard below det 0.001000");
     EXPECT_EQ(read("preset paper;\nwallTreatment { type dynamic; clampDensity no; }\n").wallTreatment->describe(),
               "dynamic, density not clamped");
     EXPECT_FALSE(deflt.freeSurfaceCorrection.enabled);
     EXPECT_EQ(deflt.kernelName, "wendlandC2");
     EXPECT_DOUBLE_EQ(deflt.smoothingLengthRatio, 2.0);
     EXPECT_FALSE(deflt.shifting.enabled);
-    EXPECT_TRUE(std::holds_alternative<NoKernelGradientCorrection>(deflt.gradientCorrection));
+    // The default corrects the continuity equation alone (fraction 0.65); the paper both equations.
+    ASSERT_TRUE(std::holds_alternative<BonetLokContinuityCorrection>(deflt.gradientCorrection));
+    EXPECT_DOUBLE_EQ(std::get<BonetLokContinuityCorrection>(deflt.gradientCorrection).fullSupportFraction, 0.65);
+    EXPECT_TRUE(std::holds_alternative<BonetLokCorrection>(paper.gradientCorrection));
+    EXPECT_TRUE(std::holds_alternative<NoKernelGradientCorrection>(
+        read("kernelGradientCorrection { type none; }\n").gradientCorrection));
     EXPECT_TRUE(std::holds_alternative<NoDensityDiffusion>(paper.densityDiffusion));
 
     // An entry overrides its preset.
