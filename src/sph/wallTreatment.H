@@ -12,7 +12,7 @@
 //
 // A moving body may take a treatment of its own (wallsAndBodies.H):
 //
-//   wallTreatment { type dynamic; clampDensity no; bodies { type mdbc; clampDensity no; } }
+//   wallTreatment { type dynamic; clampDensity no; bodies { type mdbc; clampDensity yes; } }
 //
 // each treatment then applies to its own set of boundary particles (BoundarySet).
 

@@ -1,14 +1,20 @@
 #pragma once
 // One wall treatment for the fixed walls and another for the moving bodies (the paddle):
 //
-//   wallTreatment { type dynamic; clampDensity no; bodies { type mdbc; clampDensity no; } }
+//   wallTreatment { type dynamic; clampDensity no; bodies { type mdbc; clampDensity yes; } }
 //
 // `bodies` takes any wallTreatment type with its own keywords; the enclosing entry is the
 // fixed walls'. Why: the paddle's boundary sets the phase and the height of the wave it
-// makes, the walls' the tank's stability. At lambda/50 the dynamic boundary particles make
-// a wave about 12 degrees early at the paddle (a progressive wave 1.07 times linear
-// wavemaker theory with the continuity correction, 1.15 for a piston), mDBC about 1 degree,
-// while mDBC on the beach lets the run-up into the wall layers (docs/validation.md, "The
+// makes, the walls' the tank's stability. At lambda/50 (H/lambda 0.02, the continuity
+// correction on) the dynamic paddle's progressive wave leaves it 12 degrees early and 1.07
+// times linear wavemaker theory's (a piston's 1.15 times); with
+// `bodies { type mdbc; clampDensity yes; }` 4 degrees late and 1.04 times (a piston with
+// mDBC on every wall: 1.06).
+// But the mDBC paddle holds only the fluid's own pressure: at H/lambda 0.1 the water leaves
+// its top rows by up to 8 dx on the back stroke and presses onto its particle line on the
+// forward one, and the wave at 2 lambda is 5 points lower than the dynamic paddle's; with
+// clampDensity no a surface particle of the ctest steep wave (lambda/20, H/lambda 0.12)
+// gets through the flap. So the default keeps the dynamic paddle (docs/validation.md, "The
 // paddle's boundary").
 //
 // Each treatment writes its own set of boundary particles (BoundarySet walls / bodies);

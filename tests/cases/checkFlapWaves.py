@@ -6,8 +6,8 @@
 (a) Frequency: the gauge's measured frequency (waveEnergy's harmonic fit) within 2.5 % of
     the flap's, f = omega / 2 pi with omega^2 = g k tanh(k d), k = 2 pi / lambda (the
     dispersion relation solved here, not read from waveEnergy). Why 2.5 % and not 1 %: in
-    the closed tank the wave's phase at a fixed gauge drifts while the train's mean flow
-    builds up behind its front, the more so the less the scheme damps the steep wave: the
+    the closed tank the wave's phase at a fixed gauge drifts in the window (our reading: the
+    mean flow building up behind the train's front), the more so the less the scheme damps the steep wave: the
     default of 2026-12-25 (the continuity equation corrected) reads -1.9 % at 2 lambda
     (-1.6 % at lambda; the top rows' phase-locked velocity changing by about 20 mm/s over the
     window), the default before it -0.4 %, with the flap's own motion exact (b). The broken
