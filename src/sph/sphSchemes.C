@@ -240,14 +240,10 @@ SphSchemes SphSchemes::read(const Dictionary& d)
                                                 paper ? "numberDensity" : "constant");
     s.massRule = mass == "constant" ? MassRule::constant : MassRule::numberDensity;
 
-    // The default preset: the continuity equation corrected alone (gradientCorrection.H),
-    // which takes the default's first-order loss from the waves (docs/validation.md, "The
-    // energy budget, and the continuity equation corrected alone"); the paper: both equations.
-    if (!paper && !d.found("kernelGradientCorrection"))
-        s.gradientCorrection = gradientCorrections().make(
-            "bonetLok", Dictionary::parse("type bonetLok;\napply continuity;\n", "the default preset's kernelGradientCorrection"));
-    else
-        s.gradientCorrection = selectModel(d, "kernelGradientCorrection", gradientCorrections(), "bonetLok");
+    // The continuity equation corrected alone (`apply continuity`) is an option, not the
+    // default: with it a mean circulation grows under a steep wave (docs/validation.md, "The
+    // continuity correction as the default: withdrawn").
+    s.gradientCorrection = selectModel(d, "kernelGradientCorrection", gradientCorrections(), paper ? "bonetLok" : "none");
 
     // The default preset: laminar, with the artificial term on fluid-wall pairs (alpha 0.1), a
     // wall friction that stops the slip along the walls in still water (docs/validation.md,

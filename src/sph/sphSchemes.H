@@ -41,12 +41,9 @@
 // whose density may fall below rho0 (so that a decelerating flap holds its water; these
 // three raise the wave at 2 lambda by 4.6 points and halve the decay along the tank at
 // lambda/50: docs/validation.md, the ablation), no free-surface velocity correction (it damps
-// the waves along the tank: 43 % of the height lost over 3 wavelengths at lambda/25), the
-// kernel gradient correction of the continuity equation alone, where the support is full
-// (`kernelGradientCorrection { type bonetLok; apply continuity; }`, fraction 0.65: it takes
-// the first-order loss from the waves, H(4 lambda)/H(lambda) 1.00 against 0.86 at H/lambda
-// 0.05, lambda/50, with still water within its bound; since 2026-12-25), no shifting, and
-// c0 = 10 sqrt(g d) with the time step from
+// the waves along the tank: 43 % of the height lost over 3 wavelengths at lambda/25), and
+// no gradient correction or shifting (their truncated supports below the free surface
+// grow spurious velocities in still water), and c0 = 10 sqrt(g d) with the time step from
 // the largest speed (Monaghan 1994's c0 >= 10 x the largest flow speed, which in a wave tank
 // is of the order of the shallow-water celerity sqrt(g d); DualSPHysics writes it as
 // coefsound x sqrt(g h_swl): the waves of 40 x celerity at the gauge within a run's

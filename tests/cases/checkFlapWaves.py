@@ -3,15 +3,9 @@
 
     checkFlapWaves.py CASE TABLE1_CSV
 
-(a) Frequency: the gauge's measured frequency (waveEnergy's harmonic fit) within 2.5 % of
+(a) Frequency: the gauge's measured frequency (waveEnergy's harmonic fit) within 1 % of
     the flap's, f = omega / 2 pi with omega^2 = g k tanh(k d), k = 2 pi / lambda (the
-    dispersion relation solved here, not read from waveEnergy). Why 2.5 % and not 1 %: in
-    the closed tank the wave's phase at a fixed gauge drifts in the window (our reading: the
-    mean flow building up behind the train's front), the more so the less the scheme damps the steep wave: the
-    default of 2026-12-25 (the continuity equation corrected) reads -1.9 % at 2 lambda
-    (-1.6 % at lambda; the top rows' phase-locked velocity changing by about 20 mm/s over the
-    window), the default before it -0.4 %, with the flap's own motion exact (b). The broken
-    wavemakers this check is for read -6.6 % (the doubled stroke) or give no wave.
+    dispersion relation solved here, not read from waveEnergy).
 (b) Stroke: the flap's angle amplitude theta0, fitted to the angle of its particles at
     every written time after the ramp (theta = A sin(omega t) + B cos(omega t), least
     squares, theta0 = |(A, B)|), within 1 % of the bottom-hinged flap's linear theory
@@ -65,8 +59,8 @@ for line in lines:
 # (a) frequency
 fm = table.get("frequency_Hz", math.nan)
 print(f"frequency {fm:.5f} Hz, dispersion relation {f:.5f} Hz ({100 * (fm / f - 1):+.2f} %)")
-if not abs(fm / f - 1) <= 0.025:
-    errors.append(f"(a) frequency {fm} Hz not within 2.5 % of the dispersion relation's {f:.5f} Hz")
+if not abs(fm / f - 1) <= 0.01:
+    errors.append(f"(a) frequency {fm} Hz not within 1 % of the dispersion relation's {f:.5f} Hz")
 
 # (b) the flap's angle from its particles: theta = angle of r relative to r0 about the hinge (0, 0)
 kd = k * d

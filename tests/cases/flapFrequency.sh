@@ -1,7 +1,7 @@
 #!/bin/bash
 # The default tutorial (lambda = 0.25 m, 15 periods, its default resolution) against linear
 # theory computed by checkFlapWaves.py from the case's dictionaries: the frequency at the
-# gauge (x = 2 lambda, in waveEnergy's window) within 2.5 % of the dispersion relation's, the
+# gauge (x = 2 lambda, in waveEnergy's window) within 1 % of the dispersion relation's, the
 # flap's angle amplitude (fitted to its particles) within 1 % of linear flap theory for the
 # target H, and H at the gauge within 0.55 .. 1.10 of the target.
 # It fails on a broken wavemaker (scratch copies at lambda/15): the doubled stroke of

@@ -1,9 +1,8 @@
 #!/bin/bash
 # Every scheme switch does what it says, on the flap tank at lambda/10 after 30 steps
 # (compareRuns.py compares the particles of two runs by id):
-# (a) "off" is the scheme without it: the default preset with every absent entry written
-#     out as its choice (`type none` for the corrections it leaves off, the continuity
-#     correction it makes) gives the same particles bit for bit; a correction built
+# (a) "off" is the scheme without it: the default preset with every absent correction
+#     written out as `type none` gives the same particles bit for bit; a correction built
 #     with a coefficient that makes it a no-op (ozbulut epsilon 0; bonetLok sparing every
 #     particle, fullSupportFraction 2) gives the particles of `type none`.
 # (b) a switch that is on changes the flow beyond round-off (the fluid's largest pressure difference at
@@ -37,16 +36,10 @@ base paperCase paper
 
 # (a)
 def=$(run default defaultCase)
-explicit=$(run defaultExplicitNone defaultCase "kernelGradientCorrection { type bonetLok; apply continuity; }" \
-           "densityFilter { type none; }" "freeSurfaceVelocityCorrection { type none; }" "shifting { type none; }")
-echo "default preset, absent entries written as its choices:"
-compare "$def" "$explicit" identical || fail "writing out the default preset's choices changed its result"
-# The default's own switches: the continuity correction off; the paddle's own mDBC.
-for off in "kernelGradientCorrection { type none; }" "wallTreatment { type dynamic; clampDensity no; bodies { type mdbc; clampDensity yes; } }"; do
-    other=$(run "default$(echo "$off" | tr -cd 'a-zA-Z')" defaultCase "$off")
-    echo "default preset with '$off':"
-    compare "$def" "$other" differ 1e-9 0.5 0.1 || fail "'$off' does not change the default's flow as a switch should"
-done
+explicit=$(run defaultExplicitNone defaultCase "kernelGradientCorrection { type none; }" "densityFilter { type none; }" \
+           "freeSurfaceVelocityCorrection { type none; }" "shifting { type none; }")
+echo "default preset, absent corrections written as type none:"
+compare "$def" "$explicit" identical || fail "writing out 'type none' changed the default preset's result"
 for pair in "freeSurfaceVelocityCorrection { type ozbulut; epsilon 0; }|freeSurfaceVelocityCorrection { type none; }" \
             "kernelGradientCorrection { type bonetLok; fullSupportFraction 2; }|kernelGradientCorrection { type none; }" \
             "kernelGradientCorrection { type bonetLok; apply continuity; fullSupportFraction 2; }|kernelGradientCorrection { type none; }"; do
@@ -64,7 +57,8 @@ for off in "kernelGradientCorrection { type none; }" "densityFilter { type none;
            "kernel wendlandC2;" "densityDiffusion { type fourtakas; }" \
            "kernelGradientCorrection { type bonetLok; pressureGradient split; }" \
            "kernelGradientCorrection { type bonetLok; supportMeasure moments; fullSupportFraction 0.9; blendFraction 0.1; }" \
-           "kernelGradientCorrection { type bonetLok; apply continuity; }"; do
+           "kernelGradientCorrection { type bonetLok; apply continuity; }" \
+           "wallTreatment { type dynamic; clampDensity yes; bodies { type mdbc; clampDensity yes; } }"; do
     other=$(run "$(echo "$off" | tr -cd 'a-zA-Z')" paperCase "$off")
     echo "paper preset with '$off':"
     compare "$ref" "$other" differ 1e-9 0.5 0.1 || fail "'$off' does not change the flow as a switch should"

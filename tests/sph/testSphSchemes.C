@@ -82,12 +82,8 @@ TEST(SphSchemes, presets)
     EXPECT_EQ(deflt.kernelName, "wendlandC2");
     EXPECT_DOUBLE_EQ(deflt.smoothingLengthRatio, 2.0);
     EXPECT_FALSE(deflt.shifting.enabled);
-    // The default corrects the continuity equation alone (fraction 0.65); the paper both equations.
-    ASSERT_TRUE(std::holds_alternative<BonetLokContinuityCorrection>(deflt.gradientCorrection));
-    EXPECT_DOUBLE_EQ(std::get<BonetLokContinuityCorrection>(deflt.gradientCorrection).fullSupportFraction, 0.65);
+    EXPECT_TRUE(std::holds_alternative<NoKernelGradientCorrection>(deflt.gradientCorrection));
     EXPECT_TRUE(std::holds_alternative<BonetLokCorrection>(paper.gradientCorrection));
-    EXPECT_TRUE(std::holds_alternative<NoKernelGradientCorrection>(
-        read("kernelGradientCorrection { type none; }\n").gradientCorrection));
     EXPECT_TRUE(std::holds_alternative<NoDensityDiffusion>(paper.densityDiffusion));
 
     // An entry overrides its preset.
