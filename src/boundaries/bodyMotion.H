@@ -34,6 +34,8 @@ public:
 
     // Representative speed of the generated waves (their celerity), 0 if none.
     virtual double waveCelerity() const { return 0; }
+    // Period of the generated waves (the peak period of a spectrum), 0 if none.
+    virtual double wavePeriod() const { return 0; }
 
 protected:
     BodyMotion(const ParticleSet& particles, const std::string& bodyName, const Dictionary& dict);

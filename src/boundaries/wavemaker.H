@@ -50,6 +50,7 @@ public:
     double wavelength() const { return model_->wavelength(); }
     double waveHeight() const { return model_->waveHeight(); }
     double waveCelerity() const override { return model_->celerity(); }
+    double wavePeriod() const override { return model_->period(); }
 
     // One line of the paddle's motion: amplitude sin(omega t - phase).
     struct Line { double amplitude, omega, phase; };

@@ -55,6 +55,7 @@ ParticleSet DomainDecomposition::ownedParticles(const ParticleSet& P) const
     out.dx = P.dx;
     out.bodyNames = P.bodyNames;
     if (P.hasGhostOffsets()) out.holdGhostOffsets();
+    if (P.holdsContinuityCorrectionMean) out.holdContinuityCorrectionMean();
     out.reserve(nOwned_);
     std::size_t k = 0;
     for (std::size_t i = 0; i < P.size(); ++i)
@@ -76,6 +77,7 @@ ParticleSet DomainDecomposition::gatherSlots(const ParticleSet& P, const std::ve
     out.dx = P.dx;
     out.bodyNames = P.bodyNames;
     if (P.hasGhostOffsets()) out.holdGhostOffsets();
+    if (P.holdsContinuityCorrectionMean) out.holdContinuityCorrectionMean();
     out.resize(all.size());
     for (std::size_t k = 0; k < all.size(); ++k) all[k].writeTo(out, k);
     return out;

@@ -54,7 +54,8 @@ MigrationStats migrate(const Communicator& comm, const SlabDecomposition& slabs,
 
 void broadcastSetData(const Communicator& comm, ParticleSet& P, int root)
 {
-    // dx, whether ghost offsets are held, then each body name with its length.
+    // dx, whether ghost offsets and the continuity correction's mean are held, then each
+    // body name with its length.
     std::vector<unsigned char> mine;
     if (comm.rank() == root)
     {
@@ -65,6 +66,8 @@ void broadcastSetData(const Communicator& comm, ParticleSet& P, int root)
         put(&P.dx, sizeof P.dx);
         const unsigned char holds = P.hasGhostOffsets() ? 1 : 0;
         put(&holds, 1);
+        const unsigned char holdsMean = P.holdsContinuityCorrectionMean ? 1 : 0;
+        put(&holdsMean, 1);
         for (const auto& name : P.bodyNames)
         {
             const std::uint64_t len = name.size();
@@ -78,6 +81,7 @@ void broadcastSetData(const Communicator& comm, ParticleSet& P, int root)
     std::memcpy(&P.dx, all.data(), sizeof P.dx);
     at += sizeof P.dx;
     if (all[at++] && !P.hasGhostOffsets()) P.holdGhostOffsets();
+    if (all[at++]) P.holdContinuityCorrectionMean();
     P.bodyNames.clear();
     while (at < all.size())
     {

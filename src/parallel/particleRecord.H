@@ -16,6 +16,7 @@ struct ParticleRecord
 {
     double x, z, u, w, rho, p, mass, x0, z0;
     double ghostOffsetX, ghostOffsetZ;     // 0 when the set holds no ghost offsets
+    double continuityCorrectionMean;       // 0 when the set holds none
     std::int64_t id;
     std::int32_t bodyId;
     std::uint8_t type;

@@ -400,6 +400,8 @@ void writeParticlesVtp(const fs::path& file, const ParticleSet& ps, double time)
     pd->AddArray(viewArray<vtkTypeInt64Array>("id", ps.id));
     pd->AddArray(viewArray<vtkUnsignedCharArray>("type", ps.type));
     pd->AddArray(viewArray<vtkIntArray>("bodyId", ps.bodyId));
+    if (ps.holdsContinuityCorrectionMean)
+        pd->AddArray(viewArray<vtkDoubleArray>("continuityCorrectionMean", ps.continuityCorrectionMean));
 
     vtkFieldData* fd = poly->GetFieldData();
     fd->AddArray(makeScalar("time", time));
@@ -493,6 +495,12 @@ ParticleSet readVtp(const fs::path& file, double* time)
     readPointArray(file, pd, "id", ps.id, n);
     readPointArray(file, pd, "type", ps.type, n);
     readPointArray(file, pd, "bodyId", ps.bodyId, n);
+    // The high-pass continuity correction's state, where the run that wrote it had one.
+    if (pd && pd->GetArray("continuityCorrectionMean"))
+    {
+        ps.holdContinuityCorrectionMean();
+        readPointArray(file, pd, "continuityCorrectionMean", ps.continuityCorrectionMean, n);
+    }
 
     vtkFieldData* fd = poly->GetFieldData();
     const double t = readScalar(file, fd, "time");
@@ -579,7 +587,7 @@ bool hasParticles(const fs::path& caseDir, const std::string& timeName)
 
 std::string pieceName(int r) { return "particles_" + std::to_string(r) + ".vtp"; }
 
-void writeParticlesPvtp(const fs::path& file, int nPieces)
+void writeParticlesPvtp(const fs::path& file, int nPieces, bool continuityCorrectionMean)
 {
     // The arrays of writeParticlesVtp, by name and type; the pieces hold the field data.
     writeAtomically(file, [&](std::ostream& os) {
@@ -594,8 +602,10 @@ void writeParticlesPvtp(const fs::path& file, int nPieces)
             os << "      <PDataArray type=\"Float64\" Name=\"" << name << "\"/>\n";
         os << "      <PDataArray type=\"Int64\" Name=\"id\"/>\n"
            << "      <PDataArray type=\"UInt8\" Name=\"type\"/>\n"
-           << "      <PDataArray type=\"Int32\" Name=\"bodyId\"/>\n"
-           << "    </PPointData>\n"
+           << "      <PDataArray type=\"Int32\" Name=\"bodyId\"/>\n";
+        if (continuityCorrectionMean)
+            os << "      <PDataArray type=\"Float64\" Name=\"continuityCorrectionMean\"/>\n";
+        os << "    </PPointData>\n"
            << "    <PPoints>\n"
            << "      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n"
            << "    </PPoints>\n";
@@ -641,6 +651,13 @@ void appendParticles(ParticleSet& to, const ParticleSet& from)
     cat(to.x, from.x); cat(to.z, from.z); cat(to.u, from.u); cat(to.w, from.w);
     cat(to.rho, from.rho); cat(to.p, from.p); cat(to.mass, from.mass); cat(to.x0, from.x0); cat(to.z0, from.z0);
     cat(to.id, from.id); cat(to.type, from.type); cat(to.bodyId, from.bodyId);
+    if (from.holdsContinuityCorrectionMean)
+    {
+        to.continuityCorrectionMean.resize(to.x.size() - from.x.size(), 0.0);
+        to.holdsContinuityCorrectionMean = true;
+        cat(to.continuityCorrectionMean, from.continuityCorrectionMean);
+    }
+    else if (to.holdsContinuityCorrectionMean) to.continuityCorrectionMean.resize(to.x.size(), 0.0);
 }
 
 ParticleSet readParticlePieces(const fs::path& pvtp, int reader, int nReaders, double* time)

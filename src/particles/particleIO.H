@@ -44,7 +44,7 @@ std::filesystem::path parallelParticleFile(const std::filesystem::path& caseDir,
 // The name of piece r in its folder: particles_<r>.vtp.
 std::string pieceName(int r);
 // Writes `file` (.pvtp) naming nPieces pieces particles_0.vtp ... (atomically).
-void writeParticlesPvtp(const std::filesystem::path& file, int nPieces);
+void writeParticlesPvtp(const std::filesystem::path& file, int nPieces, bool continuityCorrectionMean = false);
 // The pieces a .pvtp names, as paths in its folder; FatalError naming the file when it
 // names none or one that is missing.
 std::vector<std::filesystem::path> pvtpPieces(const std::filesystem::path& file);

@@ -20,6 +20,7 @@ void ParticleSet::resize(std::size_t n)
     rho.resize(n); p.resize(n); mass.resize(n); x0.resize(n); z0.resize(n);
     id.resize(n); type.resize(n); bodyId.resize(n, -1);
     if (hasGhostOffsets()) { ghostOffsetX.resize(n); ghostOffsetZ.resize(n); }
+    if (holdsContinuityCorrectionMean) continuityCorrectionMean.resize(n, 0.0);
 }
 
 void ParticleSet::reserve(std::size_t n)
@@ -36,6 +37,15 @@ void ParticleSet::clear()
     ghostOffsetX.clear();
     ghostOffsetZ.clear();
     holdsGhostOffsets = false;
+    continuityCorrectionMean.clear();
+    holdsContinuityCorrectionMean = false;
+}
+
+void ParticleSet::holdContinuityCorrectionMean()
+{
+    if (holdsContinuityCorrectionMean && continuityCorrectionMean.size() == size()) return;
+    holdsContinuityCorrectionMean = true;
+    continuityCorrectionMean.assign(size(), 0);
 }
 
 void ParticleSet::holdGhostOffsets()
@@ -52,6 +62,7 @@ std::size_t ParticleSet::add(double px, double pz, ParticleType t, std::int32_t 
     rho.push_back(0); p.push_back(0); mass.push_back(0); x0.push_back(px); z0.push_back(pz);
     id.push_back(std::int64_t(i)); type.push_back(std::uint8_t(t)); bodyId.push_back(body);
     if (hasGhostOffsets()) { ghostOffsetX.push_back(0); ghostOffsetZ.push_back(0); }
+    if (holdsContinuityCorrectionMean) continuityCorrectionMean.push_back(0);
     return i;
 }
 
@@ -69,6 +80,7 @@ void ParticleSet::reorder(const std::vector<std::uint32_t>& order)
     std::vector<std::uint8_t> st; permute(type, order, st);
     std::vector<std::int32_t> sb; permute(bodyId, order, sb);
     if (hasGhostOffsets()) { permute(ghostOffsetX, order, sd); permute(ghostOffsetZ, order, sd); }
+    if (holdsContinuityCorrectionMean) permute(continuityCorrectionMean, order, sd);
 }
 
 int ParticleSet::bodyIndex(const std::string& name) const

@@ -39,9 +39,14 @@ struct ParticleSet
                                        // pose (x0, z0), 0 for fluid [m]; held only when the
                                        // wall treatment reads them (ghostOffsetField.H)
 
+    std::vector<double> continuityCorrectionMean;   // the high-pass continuity correction's running
+                                       // mean of its increment [kg/m^3/s] (gradientCorrection.H);
+                                       // held only when that correction is chosen
+
     std::vector<std::string> bodyNames;   // name of each moving body (e.g. "flap")
     double dx = 0;                        // initial spacing [m]
-    bool holdsGhostOffsets = false;       // a flag, not the arrays' size: a rank's set may be
+    bool holdsGhostOffsets = false;
+    bool holdsContinuityCorrectionMean = false;       // a flag, not the arrays' size: a rank's set may be
                                           // empty and still receive particles that carry them
 
     std::size_t size() const { return x.size(); }
@@ -58,6 +63,8 @@ struct ParticleSet
     bool hasGhostOffsets() const { return holdsGhostOffsets; }
     // From now on every particle carries a ghost offset; the present ones get 0.
     void holdGhostOffsets();
+    // From now on every particle carries the continuity correction's mean (0 for the present ones).
+    void holdContinuityCorrectionMean();
 
     // Apply a permutation: new slot k takes old slot order[k]. Every array follows.
     void reorder(const std::vector<std::uint32_t>& order);

@@ -32,6 +32,23 @@
 //   kernelGradientCorrection { type bonetLok; apply continuity; }
 // fullSupportFraction 0 applies it at every particle whose det M passes minDeterminant,
 // the free surface included.
+// meanTime T [s] (or meanPeriods n: T = n wave periods of the wavemaker) takes the
+// correction's running mean out of the continuity equation (the high-pass form). With the
+// plain gradient drho_i/dt = sum_j m_j v_ij . grad_i W_ij is the time derivative of the
+// summation density sum_j m_j W_ij, so the density integrated from it is the one the
+// particles' configuration has; with L_i it is not a time derivative of anything, and under
+// a steep wave the rows below the surface (where L_i changes along the orbits) integrate,
+// with the density diffusion, a density that drifts from the configuration's period after
+// period: a mean pressure error that drives a growing circulation (docs/validation.md,
+// "The continuity correction as the default: withdrawn"). With the increment
+// c_i = drho_i/dt(L_i) - drho_i/dt(I) and its running mean over T,
+//   cbar_i <- cbar_i + (dt_e / T) (c_i - cbar_i)     at every evaluation e (dt_e = dt/2),
+//   drho_i/dt = drho_i/dt(I) + c_i - cbar_i,
+// the correction acts on what changes within T (the wave's own period: it passes a motion
+// of period T with a gain of 0.99 and a phase lead of 9 degrees) and its mean, the drift,
+// is left to the plain equation. cbar_i is a particle's state: it moves with the particle,
+// is written to the time folders (continuityCorrectionMean) and read back on a restart.
+//   kernelGradientCorrection { type bonetLok; apply continuity; meanPeriods 1; }
 // none: grad~ = grad, and L is never computed.
 
 #include <algorithm>
@@ -86,6 +103,17 @@ struct BonetLokContinuityCorrection : BonetLokCorrection
 {
     static constexpr const char* typeName = "bonetLok (continuity only)";
     static constexpr bool correctsMomentum = false;
+    static constexpr bool highPass = false;
+    double meanTime = 0;      // the high-pass form's averaging time [s] (highPass only)
+    double meanPeriods = 0;   // or this many wave periods of the wavemaker (set into meanTime by the solver)
+    bool presetChoice = false;   // the default preset's: no correction where there is no wavemaker
+};
+
+// The same with the correction's own mean rate taken out (meanTime T > 0).
+struct BonetLokHighPassContinuityCorrection : BonetLokContinuityCorrection
+{
+    static constexpr const char* typeName = "bonetLok (continuity only, high-pass)";
+    static constexpr bool highPass = true;
 };
 
 // L_i = [[xx, xz], [xz, zz]]; the identity by default.

@@ -143,9 +143,16 @@ void forces(const Kernel& kernel, const Correction& correction, const Viscosity&
     using Moments = std::conditional_t<corrected, CorrectionMoments, IdentityCorrection>;
     Moments moments{};
     if constexpr (corrected) moments = CorrectionMoments{correction, f.V.data(), f.N.data()};
-    const ContinuityTerm<corrected> continuity{continuityGhostVelocity ? f.uDiv.data() : P.u.data(),
+    constexpr bool highPass = [] {
+        if constexpr (requires { Correction::highPass; }) return Correction::highPass;
+        else return false;
+    }();
+    if (highPass && !f.continuityCorrectionMean)
+        throw std::logic_error("forces: the high-pass continuity correction has no state");
+    if (highPass) f.continuityIncrement.resize(n);
+    const ContinuityTerm<corrected, highPass> continuity{continuityGhostVelocity ? f.uDiv.data() : P.u.data(),
                                                continuityGhostVelocity ? f.wDiv.data() : P.w.data(), P.mass.data(),
-                                               f.drhodt.data()};
+                                               f.drhodt.data(), f.continuityCorrectionMean, f.continuityIncrement.data()};
     const ContinuityTerm<false> boundaryContinuity_{P.u.data(), P.w.data(), P.mass.data(), f.drhodt.data()};
     // The velocity the viscous term sees: the walls' ghost velocity where there is one.
     const MomentumTerm<Viscosity, splitPressure> momentum{viscosity,

@@ -150,6 +150,7 @@ std::unique_ptr<SphSolver> SphCase::makeSolver()
         if (auto* paddle = dynamic_cast<Wavemaker*>(bodies.back().get()); paddle && paddle->absorber())
             absorbingPaddle_ = paddle;
         properties.waveCelerity = bodies.back()->waveCelerity();
+        properties.wavePeriod = bodies.back()->wavePeriod();
         properties.stillWaterLevel = wm.get<double>("waterDepth");
         waveProperties_->checkNoUnknownKeys();
 
@@ -318,7 +319,7 @@ void SphCase::writeTimeParallel() const
                 }
                 writeGhostOffsets(tmp / "ghostOffset", gx, gz, runTime->timeName());
             }
-            writeParticlesPvtp(tmp / "particles.pvtp", comm.size());
+            writeParticlesPvtp(tmp / "particles.pvtp", comm.size(), particles.holdsContinuityCorrectionMean);
             renameFolderAtomically(tmp, target);
             updatePvd(caseDir);
         }

@@ -28,6 +28,8 @@ struct SphFields
     std::vector<double> gradRhoX, gradRhoZ;   // renormalised density gradient (delta-SPH only)
     std::vector<double> passSums;             // per-particle sums a pass keeps for its second loop
     std::vector<double> pOverRho, mOverRho;   // p / rho, m / rho, for the split pressure term (momentum.H)
+    std::vector<double> continuityIncrement;  // the continuity correction's increment c_i (high-pass form)
+    const double* continuityCorrectionMean = nullptr;   // its running mean, the particles' state (ParticleSet)
     std::vector<double> pairGradFactor;       // (dW/dr)/r of every pair, in the neighbour list's
                                               // order, when the gradient factors are cached
 

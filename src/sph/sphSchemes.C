@@ -9,6 +9,16 @@
 
 namespace swf {
 
+namespace {
+std::string shortNumber(double v)
+{
+    std::ostringstream os;
+    os.precision(6);
+    os << v;
+    return os.str();
+}
+} // namespace
+
 // -- The registries: one line per model ------------------------------------------------
 
 const Registry<KernelChoice(double)>& kernels()
@@ -111,8 +121,19 @@ const Registry<GradientCorrectionChoice(D)>& gradientCorrections()
                 if (sd.found("pressureGradient"))
                     sd.error("pressureGradient", "names the momentum equation's correction, which apply continuity "
                                                  "leaves uncorrected: remove one of the two");
-                return GradientCorrectionChoice{BonetLokContinuityCorrection{c}};
+                BonetLokContinuityCorrection cc{c};
+                cc.meanTime = sd.getOrDefault<double>("meanTime", 0.0);
+                cc.meanPeriods = sd.getOrDefault<double>("meanPeriods", 0.0);
+                if (!(cc.meanTime >= 0)) sd.error("meanTime", "must be zero (off) or positive [s]");
+                if (!(cc.meanPeriods >= 0)) sd.error("meanPeriods", "must be zero (off) or positive (wave periods)");
+                if (cc.meanTime > 0 && cc.meanPeriods > 0)
+                    sd.error("meanPeriods", "and meanTime both set the averaging time: give one");
+                if (cc.meanTime > 0 || cc.meanPeriods > 0)
+                    return GradientCorrectionChoice{BonetLokHighPassContinuityCorrection{cc}};
+                return GradientCorrectionChoice{cc};
             }
+            for (const char* key : {"meanTime", "meanPeriods"})
+                if (sd.found(key)) sd.error(key, "is the continuity equation's correction's: it needs apply continuity");
             if (sd.getWordOrDefault("pressureGradient", {"symmetric", "split"}, "symmetric") == "split")
                 return GradientCorrectionChoice{BonetLokSplitCorrection{c}};
             return GradientCorrectionChoice{c};
@@ -240,10 +261,20 @@ SphSchemes SphSchemes::read(const Dictionary& d)
                                                 paper ? "numberDensity" : "constant");
     s.massRule = mass == "constant" ? MassRule::constant : MassRule::numberDensity;
 
-    // The continuity equation corrected alone (`apply continuity`) is an option, not the
-    // default: with it a mean circulation grows under a steep wave (docs/validation.md, "The
-    // continuity correction as the default: withdrawn").
-    s.gradientCorrection = selectModel(d, "kernelGradientCorrection", gradientCorrections(), paper ? "bonetLok" : "none");
+    // The default preset corrects the continuity equation alone, with the correction's running
+    // mean over one wave period taken out (gradientCorrection.H; docs/validation.md, "The
+    // high-pass continuity correction"): the corrected equation alone grows a mean
+    // circulation under a steep wave. Without a wavemaker the solver drops it.
+    if (!paper && !d.found("kernelGradientCorrection"))
+    {
+        BonetLokContinuityCorrection c;
+        c.meanPeriods = 1;
+        c.presetChoice = true;
+        s.gradientCorrection = BonetLokHighPassContinuityCorrection{c};
+    }
+    else
+        s.gradientCorrection =
+            selectModel(d, "kernelGradientCorrection", gradientCorrections(), paper ? "bonetLok" : "none");
 
     // The default preset: laminar, with the artificial term on fluid-wall pairs (alpha 0.1), a
     // wall friction that stops the slip along the walls in still water (docs/validation.md,
@@ -417,6 +448,16 @@ std::string SphSchemes::summary() const
                       d += ", from " + std::to_string(c.fullSupportFraction) + " (blend " +
                            std::to_string(c.blendFraction) + ") of " +
                            (c.momentsMeasure ? "tr(M)/2" : "the largest neighbour count");
+                  if constexpr (requires { decltype(c)::highPass; })
+                      if constexpr (decltype(c)::highPass)
+                      {
+                          d += ", its running mean over ";
+                          if (c.meanPeriods > 0) d += shortNumber(c.meanPeriods) + " wave period(s)";
+                          if (c.meanPeriods > 0 && c.meanTime > 0) d += " (" + shortNumber(c.meanTime) + " s)";
+                          if (!(c.meanPeriods > 0)) d += shortNumber(c.meanTime) + " s";
+                          d += " taken out";
+                          if (c.presetChoice && !(c.meanTime > 0)) d += " (none without a wavemaker)";
+                      }
                   return d;
               },
               gradientCorrection)

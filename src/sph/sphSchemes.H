@@ -69,7 +69,8 @@ namespace swf {
 
 using KernelChoice = std::variant<QuinticKernel, WendlandC2Kernel, WendlandC4Kernel>;
 using GradientCorrectionChoice =
-    std::variant<NoKernelGradientCorrection, BonetLokCorrection, BonetLokSplitCorrection, BonetLokContinuityCorrection>;
+    std::variant<NoKernelGradientCorrection, BonetLokCorrection, BonetLokSplitCorrection, BonetLokContinuityCorrection,
+                 BonetLokHighPassContinuityCorrection>;
 using ViscosityChoice = std::variant<LaminarViscosity, NoViscosity, ArtificialViscosity, LaminarArtificialViscosity,
                                      LaminarWallArtificialViscosity>;
 using DensityFilterChoice = std::variant<ShepardDensityFilter, NoDensityFilter>;

@@ -69,6 +69,22 @@ SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const Ph
     }
     f_.resize(P_.size(), schemes_.wallTreatment->ghostVelocities(), needsSoundSpeed(viscosity_),
               schemes_.wallTreatment->continuitySeesGhostVelocity());
+    // The high-pass continuity correction's running mean travels with the particles (and a
+    // restart reads it from the time folder: kept where it is there).
+    if (auto* hp = std::get_if<BonetLokHighPassContinuityCorrection>(&schemes_.gradientCorrection))
+    {
+        if (hp->meanPeriods > 0 && !(props_.wavePeriod > 0) && !hp->presetChoice)
+            fatal("system/sphSchemes: kernelGradientCorrection's meanPeriods counts the wavemaker's periods, and "
+                  "this case has no wavemaker (constant/waveProperties): give the averaging time as meanTime [s]");
+        if (hp->meanPeriods > 0) hp->meanTime = hp->meanPeriods * props_.wavePeriod;
+    }
+    // The default preset corrects the continuity equation of a wave tank; a case without a
+    // wavemaker (a dam break, a tank at rest, a sloshing tank) keeps the plain equation.
+    if (auto* hp = std::get_if<BonetLokHighPassContinuityCorrection>(&schemes_.gradientCorrection);
+        hp && !(hp->meanTime > 0))
+        schemes_.gradientCorrection = NoKernelGradientCorrection{};
+    if (std::holds_alternative<BonetLokHighPassContinuityCorrection>(schemes_.gradientCorrection))
+        P_.holdContinuityCorrectionMean();
     if (schemes_.wallTreatment->needsGhostOffsetsFor(P_) && (!P_.hasGhostOffsets() || P_.ghostOffsetX.size() != P_.size()))
         fatal("wallTreatment " + schemes_.wallTreatment->typeName() + " needs the ghost-node offsets of the boundary "
               "particles (<case>/0/ghostOffset, written by blockParticles): rerun blockParticles");
@@ -223,6 +239,10 @@ void SphSolver::buildStages()
         IntegrationState state = integrationState();
         integrator.correct(state, c.dt);
     });
+    if (const auto* hp = std::get_if<BonetLokHighPassContinuityCorrection>(&schemes_.gradientCorrection))
+        add("continuityCorrectionMean", [this, T = hp->meanTime](StepContext& c) {
+            updateContinuityCorrectionMean(P_.continuityCorrectionMean, f_.continuityIncrement, P_.type, c.dt / T);
+        });
     hook(StageHook::afterCorrector);
     if (schemes_.freeSurfaceCorrection.enabled)
         add("freeSurfaceVelocityCorrection", [this](StepContext&) {
@@ -376,6 +396,10 @@ void SphSolver::evaluateRates(bool filterDensity)
             c.blendNeighbours = c.blendFraction * full;
         }
     }, schemes_.gradientCorrection);
+    if (const auto* hp = std::get_if<BonetLokHighPassContinuityCorrection>(&schemes_.gradientCorrection))
+    {
+        f_.continuityCorrectionMean = P_.continuityCorrectionMean.data();
+    }
     const bool boundaryContinuity = schemes_.wallTreatment->integratesDensity();
     const bool continuityGhostVelocity = schemes_.wallTreatment->continuitySeesGhostVelocity();
     std::visit(

@@ -52,6 +52,7 @@ struct PhysicalProperties
     double nu = 1e-6;
     double gx = 0, gz = -9.81;       // constant/g
     double waveCelerity = 0;         // lambda/T of the wavemaker, 0 without one
+    double wavePeriod = 0;           // T of the wavemaker (Tp of a spectrum), 0 without one
     double stillWaterLevel = 0;      // z of the still surface (hydrostatic start)
 };
 

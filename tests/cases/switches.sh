@@ -1,8 +1,8 @@
 #!/bin/bash
 # Every scheme switch does what it says, on the flap tank at lambda/10 after 30 steps
 # (compareRuns.py compares the particles of two runs by id):
-# (a) "off" is the scheme without it: the default preset with every absent correction
-#     written out as `type none` gives the same particles bit for bit; a correction built
+# (a) "off" is the scheme without it: the default preset with its continuity correction and
+#     every absent correction written out gives the same particles bit for bit; a correction built
 #     with a coefficient that makes it a no-op (ozbulut epsilon 0; bonetLok sparing every
 #     particle, fullSupportFraction 2) gives the particles of `type none`.
 # (b) a switch that is on changes the flow beyond round-off (the fluid's largest pressure difference at
@@ -36,13 +36,14 @@ base paperCase paper
 
 # (a)
 def=$(run default defaultCase)
-explicit=$(run defaultExplicitNone defaultCase "kernelGradientCorrection { type none; }" "densityFilter { type none; }" \
+explicit=$(run defaultExplicitNone defaultCase "kernelGradientCorrection { type bonetLok; apply continuity; meanPeriods 1; }" "densityFilter { type none; }" \
            "freeSurfaceVelocityCorrection { type none; }" "shifting { type none; }")
 echo "default preset, absent corrections written as type none:"
 compare "$def" "$explicit" identical || fail "writing out 'type none' changed the default preset's result"
 for pair in "freeSurfaceVelocityCorrection { type ozbulut; epsilon 0; }|freeSurfaceVelocityCorrection { type none; }" \
             "kernelGradientCorrection { type bonetLok; fullSupportFraction 2; }|kernelGradientCorrection { type none; }" \
-            "kernelGradientCorrection { type bonetLok; apply continuity; fullSupportFraction 2; }|kernelGradientCorrection { type none; }"; do
+            "kernelGradientCorrection { type bonetLok; apply continuity; fullSupportFraction 2; }|kernelGradientCorrection { type none; }" \
+            "kernelGradientCorrection { type bonetLok; apply continuity; meanTime 0.4; fullSupportFraction 2; }|kernelGradientCorrection { type none; }"; do
     on=$(run noOpOn paperCase "${pair%%|*}"); off=$(run noOpOff paperCase "${pair##*|}")
     echo "paper preset, '${pair%%|*}' against '${pair##*|}':"
     compare "$on" "$off" identical || fail "'${pair%%|*}' is not the same as '${pair##*|}'"
@@ -58,6 +59,7 @@ for off in "kernelGradientCorrection { type none; }" "densityFilter { type none;
            "kernelGradientCorrection { type bonetLok; pressureGradient split; }" \
            "kernelGradientCorrection { type bonetLok; supportMeasure moments; fullSupportFraction 0.9; blendFraction 0.1; }" \
            "kernelGradientCorrection { type bonetLok; apply continuity; }" \
+           "kernelGradientCorrection { type bonetLok; apply continuity; meanPeriods 1; }" \
            "wallTreatment { type dynamic; clampDensity yes; bodies { type mdbc; clampDensity yes; } }"; do
     other=$(run "$(echo "$off" | tr -cd 'a-zA-Z')" paperCase "$off")
     echo "paper preset with '$off':"

@@ -169,6 +169,29 @@ TEST(ParticleIO, vtpRoundTripBitIdentical)
         EXPECT_NE(head.find(a), std::string::npos) << a << "\n" << head;
 }
 
+// The high-pass continuity correction's running mean is part of a restart's state: written
+// where the set holds it, read back bit for bit, absent (and not held) otherwise.
+TEST(ParticleIO, continuityCorrectionMeanRoundTrip)
+{
+    TempDir dir;
+    ParticleSet ps = randomParticles(311, 7);
+    const ParticleSet plain = readParticlesVtp((writeParticlesVtp(dir.path() / "a.vtp", ps, 0), dir.path() / "a.vtp"));
+    EXPECT_FALSE(plain.holdsContinuityCorrectionMean);
+    EXPECT_EQ(readFile(dir.path() / "a.vtp").find("continuityCorrectionMean"), std::string::npos);
+    ps.holdContinuityCorrectionMean();
+    for (std::size_t i = 0; i < ps.size(); ++i) ps.continuityCorrectionMean[i] = 0.1 * std::sin(double(i)) / 3;
+    writeParticlesVtp(dir.path() / "b.vtp", ps, 0);
+    const ParticleSet back = readParticlesVtp(dir.path() / "b.vtp");
+    ASSERT_TRUE(back.holdsContinuityCorrectionMean);
+    EXPECT_TRUE(sameBits("continuityCorrectionMean", ps.continuityCorrectionMean, back.continuityCorrectionMean));
+    expectIdentical(ps, back);
+    // The parallel index names the array for ParaView when it is held.
+    writeParticlesPvtp(dir.path() / "c.pvtp", 2, true);
+    EXPECT_NE(readFile(dir.path() / "c.pvtp").find("Name=\"continuityCorrectionMean\""), std::string::npos);
+    writeParticlesPvtp(dir.path() / "d.pvtp", 2);
+    EXPECT_EQ(readFile(dir.path() / "d.pvtp").find("continuityCorrectionMean"), std::string::npos);
+}
+
 TEST(ParticleIO, emptySetRoundTrip)
 {
     TempDir dir;

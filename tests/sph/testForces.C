@@ -181,6 +181,62 @@ TEST(Forces, equalThePairSumsWithTheContinuityCorrectedAlone)
     expectEqualToThePairSums(correction, true, NoDensityDiffusion{}, false);
 }
 
+// The high-pass form (meanTime): drho/dt = plain + c - cbar, c the correction's increment
+// (L_i S - plain), stored for the running mean's update once a step,
+// cbar <- cbar + (dt/T)(c - cbar) for the fluid. cbar = 0 is the corrected rate, cbar = c
+// the plain one (a pass that dropped the mean, or stored another increment, fails).
+TEST(Forces, theHighPassContinuityCorrectionTakesOutItsRunningMean)
+{
+    ParticleSet P = movingBlock();
+    const QuinticKernel kernel(h);
+    Neighbourhood nb;
+    nb.build(P, kernel.support());
+    pairPasses::kernelSums<QuinticKernel, NoDensityFilter, CachedGradientFactors>(kernel, nb.nl, P, nb.f);
+    const LaminarViscosity viscosity{nu, 0.01 * kernel.h * kernel.h};
+    const auto rate = [&](const auto& correction) {
+        pairPasses::forces<CachedGradientFactors>(kernel, correction, viscosity, NoDensityDiffusion{}, nb.nl, P, nb.f,
+                                                  0.0, gz, true);
+        return nb.f.drhodt;
+    };
+    BonetLokContinuityCorrection cc;
+    cc.minNeighbours = 30;
+    const std::vector<double> plain = rate(NoKernelGradientCorrection{});
+    const std::vector<double> corrected = rate(cc);
+    BonetLokHighPassContinuityCorrection hp{cc};
+    hp.meanTime = 1;
+    EXPECT_THROW(rate(hp), std::logic_error);    // no state handed over
+
+    double largestIncrement = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        largestIncrement = std::max(largestIncrement, std::abs(corrected[i] - plain[i]));
+    ASSERT_GT(largestIncrement, 1e-3);    // the correction changes the rates here
+    const double tol = 1e-12 * largestIncrement;
+
+    std::vector<double> mean(P.size(), 0.0);
+    nb.f.continuityCorrectionMean = mean.data();
+    std::vector<double> r = rate(hp);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        EXPECT_NEAR(r[i], corrected[i], tol) << i;
+        if (P.type[i] == std::uint8_t(ParticleType::fluid))
+            EXPECT_NEAR(nb.f.continuityIncrement[i], corrected[i] - plain[i], tol) << i;
+    }
+    // Two steps of the update with dt/T = 0.25, then the rate with that mean.
+    updateContinuityCorrectionMean(mean, nb.f.continuityIncrement, P.type, 0.25);
+    updateContinuityCorrectionMean(mean, nb.f.continuityIncrement, P.type, 0.25);
+    r = rate(hp);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        const bool fluid = P.type[i] == std::uint8_t(ParticleType::fluid);
+        const double expectedMean = fluid ? (1 - 0.75 * 0.75) * (corrected[i] - plain[i]) : 0.0;
+        EXPECT_NEAR(mean[i], expectedMean, tol) << i;
+        EXPECT_NEAR(r[i], corrected[i] - expectedMean, tol) << i;
+    }
+    updateContinuityCorrectionMean(mean, nb.f.continuityIncrement, P.type, 1.0);
+    r = rate(hp);
+    for (std::size_t i = 0; i < P.size(); ++i) EXPECT_NEAR(r[i], plain[i], tol) << i;
+}
+
 // The diffusion as SphSolver sets it up from system/sphSchemes, for the block's dx, c0
 // and g.
 template<class Diffusion>

@@ -3,12 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <variant>
 
 #include "sphSchemes.H"
 #include "sphSolver.H"
+#include "sphTestTools.H"
 
 using namespace swf;
 
@@ -82,7 +85,12 @@ TEST(SphSchemes, presets)
     EXPECT_EQ(deflt.kernelName, "wendlandC2");
     EXPECT_DOUBLE_EQ(deflt.smoothingLengthRatio, 2.0);
     EXPECT_FALSE(deflt.shifting.enabled);
-    EXPECT_TRUE(std::holds_alternative<NoKernelGradientCorrection>(deflt.gradientCorrection));
+    // The default: the continuity equation corrected alone, its mean over one wave period out.
+    ASSERT_TRUE(std::holds_alternative<BonetLokHighPassContinuityCorrection>(deflt.gradientCorrection));
+    EXPECT_DOUBLE_EQ(std::get<BonetLokHighPassContinuityCorrection>(deflt.gradientCorrection).meanPeriods, 1.0);
+    EXPECT_DOUBLE_EQ(std::get<BonetLokHighPassContinuityCorrection>(deflt.gradientCorrection).fullSupportFraction, 0.65);
+    EXPECT_TRUE(std::holds_alternative<NoKernelGradientCorrection>(
+        read("kernelGradientCorrection { type none; }\n").gradientCorrection));
     EXPECT_TRUE(std::holds_alternative<BonetLokCorrection>(paper.gradientCorrection));
     EXPECT_TRUE(std::holds_alternative<NoDensityDiffusion>(paper.densityDiffusion));
 
@@ -113,6 +121,17 @@ TEST(SphSchemes, presets)
     EXPECT_TRUE(has(both, "system/sphSchemes:5")) << both;
     EXPECT_TRUE(has(both, "pressureGradient")) << both;
     EXPECT_TRUE(has(errorOf("kernelGradientCorrection { type bonetLok; apply continuty; }\n"), "did you mean 'continuity'"));
+    // The high-pass form: its own policy, with the correction's parameters.
+    const auto highPass = read("kernelGradientCorrection { type bonetLok; apply continuity; meanTime 0.4; blendFraction 0.1; }\n");
+    ASSERT_TRUE(std::holds_alternative<BonetLokHighPassContinuityCorrection>(highPass.gradientCorrection));
+    EXPECT_DOUBLE_EQ(std::get<BonetLokHighPassContinuityCorrection>(highPass.gradientCorrection).meanTime, 0.4);
+    EXPECT_DOUBLE_EQ(std::get<BonetLokHighPassContinuityCorrection>(highPass.gradientCorrection).blendFraction, 0.1);
+    EXPECT_TRUE(std::holds_alternative<BonetLokContinuityCorrection>(
+        read("kernelGradientCorrection { type bonetLok; apply continuity; meanTime 0; }\n").gradientCorrection));
+    EXPECT_TRUE(has(errorOf("kernelGradientCorrection { type bonetLok; apply continuity; meanTime -1; }\n"), "meanTime"));
+    const std::string lone = errorOf("kernelGradientCorrection\n{\n    type bonetLok;\n    meanTime 0.4;\n}\n");
+    EXPECT_TRUE(has(lone, "system/sphSchemes:4")) << lone;
+    EXPECT_TRUE(has(lone, "apply continuity")) << lone;
 }
 
 TEST(SphSchemes, soundSpeedAndTimeStep)
@@ -263,4 +282,49 @@ TEST(SphSchemes, mdbcBoundaryVelocity)
     EXPECT_TRUE(has(e, "system/sphSchemes:4")) << e;
     EXPECT_TRUE(has(e, "wall mirrored")) << e;
     EXPECT_TRUE(has(e, "did you mean 'mirrored'")) << e;
+}
+
+// The default preset's correction is a wave tank's: over the wavemaker's period where there
+// is one, none where there is not; meanPeriods written out needs the wavemaker.
+TEST(SphSchemes, theDefaultContinuityCorrectionTakesTheWavemakersPeriod)
+{
+    const auto solverFor = [](const std::string& text, double wavePeriod) {
+        static ParticleSet P;
+        P = swf::test::latticeBlock(10, 10, 0.01);
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            P.mass[i] = 0.1;
+            if (P.z[i] < 0.03) P.type[i] = std::uint8_t(ParticleType::wall);
+        }
+        PhysicalProperties props;
+        props.wavePeriod = wavePeriod;
+        props.stillWaterLevel = 0.1;
+        return std::make_unique<SphSolver>(P, SphSchemes::read(Dictionary::parse(text, "system/sphSchemes")), props,
+                                           std::vector<std::unique_ptr<BodyMotion>>{});
+    };
+    const auto withWaves = solverFor("preset default;\n", 0.4);
+    const auto* hp = std::get_if<BonetLokHighPassContinuityCorrection>(&withWaves->schemes().gradientCorrection);
+    ASSERT_TRUE(hp);
+    EXPECT_DOUBLE_EQ(hp->meanTime, 0.4);
+    EXPECT_TRUE(withWaves->particles().holdsContinuityCorrectionMean);
+    const auto stages = withWaves->stageNames();
+    EXPECT_NE(std::find(stages.begin(), stages.end(), "continuityCorrectionMean"), stages.end());
+
+    const auto still = solverFor("preset default;\n", 0.0);
+    EXPECT_TRUE(std::holds_alternative<NoKernelGradientCorrection>(still->schemes().gradientCorrection));
+    const auto stillStages = still->stageNames();
+    EXPECT_EQ(std::find(stillStages.begin(), stillStages.end(), "continuityCorrectionMean"), stillStages.end());
+
+    const auto seconds = solverFor("kernelGradientCorrection { type bonetLok; apply continuity; meanTime 0.3; }\n", 0.0);
+    ASSERT_TRUE(std::holds_alternative<BonetLokHighPassContinuityCorrection>(seconds->schemes().gradientCorrection));
+    EXPECT_DOUBLE_EQ(std::get<BonetLokHighPassContinuityCorrection>(seconds->schemes().gradientCorrection).meanTime, 0.3);
+    try
+    {
+        solverFor("kernelGradientCorrection { type bonetLok; apply continuity; meanPeriods 2; }\n", 0.0);
+        ADD_FAILURE() << "meanPeriods without a wavemaker was accepted";
+    }
+    catch (const std::exception& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("meanTime"), std::string::npos) << e.what();
+    }
 }

@@ -43,7 +43,7 @@ ProgressLog::ProgressLog(std::ostream& os, const SphCase& tank, const SphSolver&
             << DomainDecomposition::haloDepth << " supports + skin); rebalanced above an imbalance of "
             << d->rebalanceThreshold() << "\n";
     }
-    os_ << "Schemes (system/sphSchemes)\n" << tank.schemes.summary();
+    os_ << "Schemes (system/sphSchemes, as this case resolves them)\n" << solver.schemes().summary();
     os_ << "Step (SphSolver::step):";
     for (const auto& name : solver.stageNames()) os_ << " " << name;
     os_ << "\n";
