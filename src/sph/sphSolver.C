@@ -69,22 +69,19 @@ SphSolver::SphSolver(ParticleSet& particles, const SphSchemes& schemes, const Ph
     }
     f_.resize(P_.size(), schemes_.wallTreatment->ghostVelocities(), needsSoundSpeed(viscosity_),
               schemes_.wallTreatment->continuitySeesGhostVelocity());
-    // The high-pass continuity correction's running mean travels with the particles (and a
-    // restart reads it from the time folder: kept where it is there).
+    // The high-pass continuity correction's averaging time: meanPeriods of the wavemaker's
+    // period. The default preset's correction is a wave tank's: a case without a wavemaker (a
+    // dam break, a tank at rest, a sloshing tank) keeps the plain equation. Its running mean
+    // travels with the particles (a restart has read it from the time folder: kept).
     if (auto* hp = std::get_if<BonetLokHighPassContinuityCorrection>(&schemes_.gradientCorrection))
     {
         if (hp->meanPeriods > 0 && !(props_.wavePeriod > 0) && !hp->presetChoice)
             fatal("system/sphSchemes: kernelGradientCorrection's meanPeriods counts the wavemaker's periods, and "
                   "this case has no wavemaker (constant/waveProperties): give the averaging time as meanTime [s]");
         if (hp->meanPeriods > 0) hp->meanTime = hp->meanPeriods * props_.wavePeriod;
+        if (hp->meanTime > 0) P_.holdContinuityCorrectionMean();
+        else schemes_.gradientCorrection = NoKernelGradientCorrection{};
     }
-    // The default preset corrects the continuity equation of a wave tank; a case without a
-    // wavemaker (a dam break, a tank at rest, a sloshing tank) keeps the plain equation.
-    if (auto* hp = std::get_if<BonetLokHighPassContinuityCorrection>(&schemes_.gradientCorrection);
-        hp && !(hp->meanTime > 0))
-        schemes_.gradientCorrection = NoKernelGradientCorrection{};
-    if (std::holds_alternative<BonetLokHighPassContinuityCorrection>(schemes_.gradientCorrection))
-        P_.holdContinuityCorrectionMean();
     if (schemes_.wallTreatment->needsGhostOffsetsFor(P_) && (!P_.hasGhostOffsets() || P_.ghostOffsetX.size() != P_.size()))
         fatal("wallTreatment " + schemes_.wallTreatment->typeName() + " needs the ghost-node offsets of the boundary "
               "particles (<case>/0/ghostOffset, written by blockParticles): rerun blockParticles");
