@@ -6,6 +6,10 @@
 //   drho_i/dt = Lxx Sxx + Lxz Sxz + Lzz Szz,
 //   Sxx = sum m_j u_ij gx,  Szz = sum m_j w_ij gz,  Sxz = sum m_j (u_ij gz + w_ij gx)
 // (Sxz only with the correction: without it L is the identity).
+// HighPass (meanTime / meanPeriods, gradientCorrection.H): the increment of the correction,
+// c_i = Lxx Sxx + Lxz Sxz + Lzz Szz - (Sxx + Szz), is stored for the running mean's update
+// after the step, and drho_i/dt = Sxx + Szz + c_i - cbar_i with the mean cbar_i of the
+// particle (ParticleSet::continuityCorrectionMean).
 
 #include <cstdint>
 #include <vector>
