@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <new>
+#include <sstream>
 
 namespace swf {
 
@@ -18,6 +19,14 @@ void fatalIn(const std::string& file, int line, const std::string& message)
     if (line > 0)
         where += ':' + std::to_string(line);
     throw FatalError(where.empty() ? message : where + ": " + message);
+}
+
+std::string shortNumber(double v)
+{
+    std::ostringstream os;
+    os.precision(6);
+    os << v;
+    return os.str();
 }
 
 std::string exceptionMessage(const std::exception& e)

@@ -24,6 +24,9 @@ public:
 // message, "out of memory" for std::bad_alloc, and the type's meaning for the others.
 std::string exceptionMessage(const std::exception& e);
 
+// v with 6 significant digits, as messages and logs print a number.
+std::string shortNumber(double v);
+
 // The candidate closest to `word` by edit distance, or "" if none is reasonably close
 // (distance > maxDistance; 0: max(2, word.size()/3)). Used for "did you mean" hints.
 std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates,

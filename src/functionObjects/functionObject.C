@@ -5,17 +5,9 @@
 #include <limits>
 #include <sstream>
 
-namespace swf {
+#include "error.H"
 
-namespace {
-std::string fmt(double v)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << v;
-    return os.str();
-}
-} // namespace
+namespace swf {
 
 TankExtent TankExtent::of(const ParticleSet& P)
 {
@@ -55,15 +47,15 @@ double readSampleInterval(const Dictionary& d, const RunTime& runTime, double de
 {
     const double s = d.getOrDefault<double>("sampleInterval", 0.0);
     if (!(s >= 0) || !std::isfinite(s))
-        d.error("sampleInterval", "must be 0 (every time step) or a positive interval [s], found " + fmt(s));
+        d.error("sampleInterval", "must be 0 (every time step) or a positive interval [s], found " + shortNumber(s));
     if (s > 0 && deltaT > 0 && s < 0.1 * deltaT)
-        d.error("sampleInterval", fmt(s) + " s is far below the time step (" + fmt(deltaT) +
+        d.error("sampleInterval", shortNumber(s) + " s is far below the time step (" + shortNumber(deltaT) +
                                       " s at the start): every step would be sampled; valid: 0 (every step) "
-                                      "or at least " + fmt(0.1 * deltaT) + " s");
+                                      "or at least " + shortNumber(0.1 * deltaT) + " s");
     const double run = runTime.endTime() - runTime.value();
     if (s > run && run > 0)
-        std::cerr << "Warning: " << d.fileName() << ':' << d.lineOf("sampleInterval") << ": sampleInterval " << fmt(s)
-                  << " s is longer than the run (" << fmt(run) << " s): one sample only\n";
+        std::cerr << "Warning: " << d.fileName() << ':' << d.lineOf("sampleInterval") << ": sampleInterval " << shortNumber(s)
+                  << " s is longer than the run (" << shortNumber(run) << " s): one sample only\n";
     return s;
 }
 
@@ -71,8 +63,8 @@ double readHeight(const Dictionary& d, const std::string& keyword, double deflt,
 {
     const double z = d.getOrDefault<double>(keyword, deflt);
     if (d.found(keyword) && !(z >= tank.zMin && z <= tank.zMax))
-        d.error(keyword, "z = " + fmt(z) + " m lies outside the tank; valid: " + fmt(tank.zMin) + " <= " + keyword +
-                             " <= " + fmt(tank.zMax) + " m (the particles' extent)");
+        d.error(keyword, "z = " + shortNumber(z) + " m lies outside the tank; valid: " + shortNumber(tank.zMin) + " <= " + keyword +
+                             " <= " + shortNumber(tank.zMax) + " m (the particles' extent)");
     return z;
 }
 

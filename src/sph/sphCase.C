@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "atomicFile.H"
+#include "error.H"
 #include "ghostOffsetField.H"
 #include "migration.H"
 #include "particleIO.H"
@@ -20,14 +21,6 @@ namespace swf {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string number(double v)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << v;
-    return os.str();
-}
 
 // The solver writes time folders, the .pvd and postProcessing/ into the case: say so
 // before the run rather than fail at the first write.
@@ -58,7 +51,7 @@ void readGravity(const Dictionary& g, PhysicalProperties& properties)
         if (!ok) g.error("dimensions", "must be [0 1 -2 0 0 0 0] (an acceleration, m/s^2)");
     }
     const auto gv = g.get<std::array<double, 3>>("value");
-    const std::string found = " found (" + number(gv[0]) + " " + number(gv[1]) + " " + number(gv[2]) + ")";
+    const std::string found = " found (" + shortNumber(gv[0]) + " " + shortNumber(gv[1]) + " " + shortNumber(gv[2]) + ")";
     if (gv[1] != 0) g.error("value", "the tank is 2-D in the x-z plane: gravity's y component must be 0;" + found);
     if (!(gv[2] < 0) || !std::isfinite(gv[0]) || !std::isfinite(gv[2]))
         g.error("value", "gravity must point down the z axis (z component < 0, e.g. value (0 0 -9.81);): "
@@ -103,9 +96,9 @@ SphCase::SphCase(const std::filesystem::path& dir, const Communicator* comm) : c
     properties.rho0 = transport.get<double>("rho0");
     properties.nu = transport.get<double>("nu");
     if (!(properties.rho0 > 0) || !std::isfinite(properties.rho0))
-        transport.error("rho0", "must be positive [kg/m^3] (water: 1000), found " + number(properties.rho0));
+        transport.error("rho0", "must be positive [kg/m^3] (water: 1000), found " + shortNumber(properties.rho0));
     if (!(properties.nu >= 0) || !std::isfinite(properties.nu))
-        transport.error("nu", "must not be negative [m^2/s] (water: 1e-06), found " + number(properties.nu));
+        transport.error("nu", "must not be negative [m^2/s] (water: 1e-06), found " + shortNumber(properties.nu));
 
     readGravity(Dictionary::readRequired(caseDir / "constant" / "g", "gravity"), properties);
 
@@ -158,10 +151,10 @@ std::unique_ptr<SphSolver> SphCase::makeSolver()
         // still-water level: it must be the level the particles fill.
         const double level = filledLevel(particles, domain.get()), dx = particles.dx;
         if (std::isfinite(level) && !(std::abs(properties.stillWaterLevel - level) <= 0.1 * dx))
-            wm.error("waterDepth", number(properties.stillWaterLevel) + " m, but the fluid particles of " +
+            wm.error("waterDepth", shortNumber(properties.stillWaterLevel) + " m, but the fluid particles of " +
                                        (caseDir / runTime->startTimeName() / "particles.vtp").string() +
-                                       " fill the tank to z = " + number(level) + " m (dx = " + number(dx) +
-                                       " m; they must agree to dx/10): set waterDepth " + number(level) +
+                                       " fill the tank to z = " + shortNumber(level) + " m (dx = " + shortNumber(dx) +
+                                       " m; they must agree to dx/10): set waterDepth " + shortNumber(level) +
                                        ", or change the fluid in system/blockParticlesDict and rerun blockParticles");
     }
     if (!particles.bodyNames.empty() && bodies.size() < particles.bodyNames.size())

@@ -4,20 +4,11 @@
 
 #include "adamiWall.H"
 #include "dynamicWall.H"
+#include "error.H"
 #include "mdbcWall.H"
 #include "wallsAndBodies.H"
 
 namespace swf {
-
-namespace {
-std::string shortNumber(double v)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << v;
-    return os.str();
-}
-} // namespace
 
 // -- The registries: one line per model ------------------------------------------------
 
