@@ -42,13 +42,17 @@
 // period: a mean pressure error that drives a growing circulation (docs/validation.md,
 // "The continuity correction as the default: withdrawn"). With the increment
 // c_i = drho_i/dt(L_i) - drho_i/dt(I) and its running mean over T,
-//   cbar_i <- cbar_i + (dt_e / T) (c_i - cbar_i)     at every evaluation e (dt_e = dt/2),
+//   cbar_i <- cbar_i + (dt / T) (c_i - cbar_i)     once a step, from the corrector's c_i,
 //   drho_i/dt = drho_i/dt(I) + c_i - cbar_i,
-// the correction acts on what changes within T (the wave's own period: it passes a motion
-// of period T with a gain of 0.99 and a phase lead of 9 degrees) and its mean, the drift,
-// is left to the plain equation. cbar_i is a particle's state: it moves with the particle,
-// is written to the time folders (continuityCorrectionMean) and read back on a restart.
-//   kernelGradientCorrection { type bonetLok; apply continuity; meanPeriods 1; }
+// the correction acts on what changes within T and its mean, the drift, is left to the
+// plain equation. A first-order filter of time constant T passes a motion of period P with
+// the gain w T / sqrt(1 + (w T)^2), w = 2 pi / P, and a phase lead of atan(1 / (w T)): 0.99
+// and 9 degrees for T = P, 0.84 and 32 degrees for T = P/4. The default preset takes T = P/4:
+// both read the same at lambda/50 (Table 1), but with T = P a slow forward current grew near
+// the surface over 40 periods at lambda/40 and stopped the run (docs/validation.md).
+// cbar_i is a particle's state: it moves with the particle, is written to the time folders
+// (continuityCorrectionMean) and read back on a restart.
+//   kernelGradientCorrection { type bonetLok; apply continuity; meanPeriods 0.25; }
 // none: grad~ = grad, and L is never computed.
 
 #include <algorithm>

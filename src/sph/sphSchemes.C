@@ -253,13 +253,14 @@ SphSchemes SphSchemes::read(const Dictionary& d)
     s.massRule = mass == "constant" ? MassRule::constant : MassRule::numberDensity;
 
     // The default preset corrects the continuity equation alone, with the correction's running
-    // mean over one wave period taken out (gradientCorrection.H; docs/validation.md, "The
-    // high-pass continuity correction"): the corrected equation alone grows a mean
-    // circulation under a steep wave. Without a wavemaker the solver drops it.
+    // mean over a quarter of the wave period taken out (gradientCorrection.H; docs/validation.md,
+    // "The high-pass continuity correction"): the corrected equation alone grows a mean
+    // circulation under a steep wave, and a mean over one period still let a slow forward
+    // current grow near the surface over 40 periods. Without a wavemaker the solver drops it.
     if (!paper && !d.found("kernelGradientCorrection"))
     {
         BonetLokContinuityCorrection c;
-        c.meanPeriods = 1;
+        c.meanPeriods = 0.25;
         c.presetChoice = true;
         s.gradientCorrection = BonetLokHighPassContinuityCorrection{c};
     }

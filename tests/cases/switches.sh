@@ -36,7 +36,7 @@ base paperCase paper
 
 # (a)
 def=$(run default defaultCase)
-explicit=$(run defaultExplicitNone defaultCase "kernelGradientCorrection { type bonetLok; apply continuity; meanPeriods 1; }" "densityFilter { type none; }" \
+explicit=$(run defaultExplicitNone defaultCase "kernelGradientCorrection { type bonetLok; apply continuity; meanPeriods 0.25; }" "densityFilter { type none; }" \
            "freeSurfaceVelocityCorrection { type none; }" "shifting { type none; }")
 echo "default preset, absent corrections written as type none:"
 compare "$def" "$explicit" identical || fail "writing out 'type none' changed the default preset's result"
@@ -59,7 +59,7 @@ for off in "kernelGradientCorrection { type none; }" "densityFilter { type none;
            "kernelGradientCorrection { type bonetLok; pressureGradient split; }" \
            "kernelGradientCorrection { type bonetLok; supportMeasure moments; fullSupportFraction 0.9; blendFraction 0.1; }" \
            "kernelGradientCorrection { type bonetLok; apply continuity; }" \
-           "kernelGradientCorrection { type bonetLok; apply continuity; meanPeriods 1; }" \
+           "kernelGradientCorrection { type bonetLok; apply continuity; meanPeriods 0.25; }" \
            "wallTreatment { type dynamic; clampDensity yes; bodies { type mdbc; clampDensity yes; } }"; do
     other=$(run "$(echo "$off" | tr -cd 'a-zA-Z')" paperCase "$off")
     echo "paper preset with '$off':"

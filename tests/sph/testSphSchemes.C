@@ -85,9 +85,9 @@ TEST(SphSchemes, presets)
     EXPECT_EQ(deflt.kernelName, "wendlandC2");
     EXPECT_DOUBLE_EQ(deflt.smoothingLengthRatio, 2.0);
     EXPECT_FALSE(deflt.shifting.enabled);
-    // The default: the continuity equation corrected alone, its mean over one wave period out.
+    // The default: the continuity equation corrected alone, its mean over a quarter wave period out.
     ASSERT_TRUE(std::holds_alternative<BonetLokHighPassContinuityCorrection>(deflt.gradientCorrection));
-    EXPECT_DOUBLE_EQ(std::get<BonetLokHighPassContinuityCorrection>(deflt.gradientCorrection).meanPeriods, 1.0);
+    EXPECT_DOUBLE_EQ(std::get<BonetLokHighPassContinuityCorrection>(deflt.gradientCorrection).meanPeriods, 0.25);
     EXPECT_DOUBLE_EQ(std::get<BonetLokHighPassContinuityCorrection>(deflt.gradientCorrection).fullSupportFraction, 0.65);
     EXPECT_TRUE(std::holds_alternative<NoKernelGradientCorrection>(
         read("kernelGradientCorrection { type none; }\n").gradientCorrection));
@@ -284,7 +284,7 @@ TEST(SphSchemes, mdbcBoundaryVelocity)
     EXPECT_TRUE(has(e, "did you mean 'mirrored'")) << e;
 }
 
-// The default preset's correction is a wave tank's: over the wavemaker's period where there
+// The default preset's correction is a wave tank's: over a quarter of the wavemaker's period where there
 // is one, none where there is not; meanPeriods written out needs the wavemaker.
 TEST(SphSchemes, theDefaultContinuityCorrectionTakesTheWavemakersPeriod)
 {
@@ -305,7 +305,7 @@ TEST(SphSchemes, theDefaultContinuityCorrectionTakesTheWavemakersPeriod)
     const auto withWaves = solverFor("preset default;\n", 0.4);
     const auto* hp = std::get_if<BonetLokHighPassContinuityCorrection>(&withWaves->schemes().gradientCorrection);
     ASSERT_TRUE(hp);
-    EXPECT_DOUBLE_EQ(hp->meanTime, 0.4);
+    EXPECT_DOUBLE_EQ(hp->meanTime, 0.25 * 0.4);  // a quarter of the wavemaker's period
     EXPECT_TRUE(withWaves->particles().holdsContinuityCorrectionMean);
     const auto stages = withWaves->stageNames();
     EXPECT_NE(std::find(stages.begin(), stages.end(), "continuityCorrectionMean"), stages.end());
