@@ -284,8 +284,8 @@ TEST(SphSchemes, mdbcBoundaryVelocity)
     EXPECT_TRUE(has(e, "did you mean 'mirrored'")) << e;
 }
 
-// The default preset's correction is a wave tank's: over a quarter of the wavemaker's period where there
-// is one, none where there is not; meanPeriods written out needs the wavemaker.
+// The default preset's correction is a wave tank's: over a quarter of the wavemaker's period
+// where there is one, none where there is not; meanPeriods written out needs the wavemaker.
 TEST(SphSchemes, theDefaultContinuityCorrectionTakesTheWavemakersPeriod)
 {
     const auto solverFor = [](const std::string& text, double wavePeriod) {
