@@ -219,7 +219,9 @@ TEST(Forces, theHighPassContinuityCorrectionTakesOutItsRunningMean)
     {
         EXPECT_NEAR(r[i], corrected[i], tol) << i;
         if (P.type[i] == std::uint8_t(ParticleType::fluid))
+        {
             EXPECT_NEAR(nb.f.continuityIncrement[i], corrected[i] - plain[i], tol) << i;
+        }
     }
     // Two steps of the update with dt/T = 0.25, then the rate with that mean.
     updateContinuityCorrectionMean(mean, nb.f.continuityIncrement, P.type, 0.25);
@@ -235,6 +237,51 @@ TEST(Forces, theHighPassContinuityCorrectionTakesOutItsRunningMean)
     updateContinuityCorrectionMean(mean, nb.f.continuityIncrement, P.type, 1.0);
     r = rate(hp);
     for (std::size_t i = 0; i < P.size(); ++i) EXPECT_NEAR(r[i], plain[i], tol) << i;
+}
+
+// The running mean's update, once a step with the weight dt/T, is a first-order filter of
+// time constant T: what the continuity equation keeps of an increment c = cos(w t), c - cbar,
+// is the high-pass of gain w T / sqrt(1 + (w T)^2) and phase lead atan(1 / (w T)) (0.84 and
+// 32 degrees for the default's T = P/4, 0.99 and 9 degrees for T = P: gradientCorrection.H),
+// and a constant increment is taken out with the time constant T. An update with twice the
+// weight (a mean updated at both evaluations of a step with the whole dt) fails it.
+TEST(Forces, theContinuityCorrectionMeanIsAFirstOrderFilterOfItsTime)
+{
+    const double pi = std::acos(-1.0), period = 0.4, w = 2 * pi / period;
+    const int stepsPerPeriod = 2000;
+    const double dt = period / stepsPerPeriod;
+    const std::vector<std::uint8_t> fluid(2, std::uint8_t(ParticleType::fluid));
+    for (const double periods : {0.25, 1.0})
+    {
+        const double T = periods * period, wT = w * T;
+        std::vector<double> mean(2, 0.0), increment(2, 0.0);
+        double cosSum = 0, sinSum = 0;
+        const int settle = 20 * stepsPerPeriod, measure = 4 * stepsPerPeriod;
+        for (int n = 0; n < settle + measure; ++n)
+        {
+            const double t = n * dt;
+            increment[0] = std::cos(w * t);
+            increment[1] = 1.0;    // a constant increment: the drift
+            updateContinuityCorrectionMean(mean, increment, fluid, dt / T);
+            if (n >= settle)
+            {
+                const double kept = increment[0] - mean[0];    // what drho/dt keeps of c
+                cosSum += kept * std::cos(w * t);
+                sinSum += kept * std::sin(w * t);
+            }
+        }
+        const double a = 2 * cosSum / measure, b = 2 * sinSum / measure;    // kept = a cos + b sin
+        const double gain = std::hypot(a, b), lead = std::atan2(-b, a);
+        EXPECT_NEAR(gain, wT / std::sqrt(1 + wT * wT), 5e-3) << "T = " << periods << " P";
+        EXPECT_NEAR(lead, std::atan(1 / wT), 1e-2) << "T = " << periods << " P";
+        EXPECT_NEAR(mean[1], 1.0, 1e-6) << "the constant increment is not taken out, T = " << periods << " P";
+    }
+    // After one time constant a constant increment is 1 - 1/e of the way out.
+    std::vector<double> mean(1, 0.0);
+    const std::vector<double> one(1, 1.0);
+    const std::vector<std::uint8_t> fluid1(1, std::uint8_t(ParticleType::fluid));
+    for (int n = 0; n < 1000; ++n) updateContinuityCorrectionMean(mean, one, fluid1, 1e-3);
+    EXPECT_NEAR(mean[0], 1 - std::exp(-1.0), 1e-3);
 }
 
 // The diffusion as SphSolver sets it up from system/sphSchemes, for the block's dx, c0
