@@ -23,7 +23,8 @@ set_tests_properties(flapWaveTank_phaseSpeed PROPERTIES TIMEOUT 120 LABELS case)
 # The wave-accuracy targets (lambda/40, 12 periods, one thread): H at lambda within 5 % of
 # the target, H(2 lambda)/H(lambda) >= 0.99. DISABLED until the wave-accuracy work meets them:
 # the code of 2026-12-16 gave H(lambda) = 0.876 of the target and H(2 lambda)/H(lambda) = 0.958;
-# the default of 698d13a gives 1.004 and 0.928 in the tutorial's 15 periods (the first met).
+# the default of 698d13a gives 1.004 and 0.928 in the tutorial's 15 periods (the first met),
+# that of 4a808d1 0.996 and 0.932.
 # Enable it then, with these tolerances; ctest -L waveAccuracy lists it.
 add_test(NAME case_waveAccuracy
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/waveAccuracy.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 0.05 0.99)
