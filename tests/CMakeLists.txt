@@ -14,7 +14,7 @@ function(swf_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir caseIO waves analysis particles sph boundaries functionObjects blockParticles applications cases parallel fuzz badInput)
+foreach(dir caseIO waves analysis particles sph boundaries functionObjects blockParticles applications cases parallel fuzz badInput docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
