@@ -13,13 +13,30 @@
     firstHarmonic(t, eta, omega, t0, t1)
                                      # amplitude a and phase p of a cos(omega t - p) over [t0, t1]
     phaseLine(x, phase)              # slope and value at x = 0 of a straight line through phase(x)
+    caseArguments(__doc__)           # the scripts' argument parser: -h, -help and --help print
+                                     # the script's docstring, options are single-dash words
 """
+import argparse
 import glob
 import os
 import re
 import sys
 
 import numpy as np
+
+
+def caseArguments(doc):
+    """An argparse parser for a tutorial script whose usage is its docstring DOC: the options
+    are OpenFOAM's single-dash words (-window, -gauge), -h, -help and --help print DOC and
+    exit 0, and an unknown option or a missing value exits 2 with argparse's message."""
+    class Usage(argparse.Action):
+        def __call__(self, parser, namespace, values, option_string=None):
+            print(doc.strip("\n"))
+            parser.exit(0)
+
+    p = argparse.ArgumentParser(description=doc.split("\n")[0], add_help=False, allow_abbrev=False)
+    p.add_argument("-h", "-help", "--help", action=Usage, nargs=0, help="print the usage")
+    return p
 
 
 def gravity(case):

@@ -68,6 +68,22 @@ def run(name, kRatio):
 
 run("linear", 1.0)
 run("slower", 1.05)
+
+# The options (caseData.caseArguments, shared by the tutorials' scripts): -help prints the
+# docstring and succeeds; a misspelt option or a missing value fails, naming it, before
+# any case is read; a good option is taken (the window moves the fit, not the wavenumber).
+usage = subprocess.run([sys.executable, script, "-help"], capture_output=True, text=True)
+if usage.returncode != 0 or "phaseSpeed.py [CASE] [-window T0 T1] [-xmax X]" not in usage.stdout:
+    errors.append(f"-help: status {usage.returncode}, output {usage.stdout[:80]!r}")
+for args, word in ((["-windw", "1", "2"], "-windw"), (["-window", "1"], "-window")):
+    out = subprocess.run([sys.executable, script, os.path.join(work, "linear")] + args, capture_output=True, text=True)
+    if out.returncode == 0 or word not in out.stderr:
+        errors.append(f"{' '.join(args)}: status {out.returncode}, stderr {out.stderr.strip()[-120:]!r}")
+out = subprocess.run([sys.executable, script, os.path.join(work, "linear"), "-window", str(6 * T), str(10 * T)],
+                     capture_output=True, text=True)
+m = re.search(r"k / k_lin = ([0-9.]+)", out.stdout)
+if out.returncode != 0 or not m or abs(float(m.group(1)) - 1.0) > 1e-3:
+    errors.append(f"-window 6T 10T: status {out.returncode}, {m.group(0) if m else 'no k / k_lin line'}")
 for e in errors:
     print("FAIL:", e)
 sys.exit(1 if errors else 0)

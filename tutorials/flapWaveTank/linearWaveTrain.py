@@ -22,7 +22,6 @@ paddle's frequency against the linear train's in the same window, its slope alon
 to 3 wavelengths (the SPH phase speed against linear theory's, beside Stokes' amplitude
 dispersion (k a)^2/2) and its value extrapolated to the paddle (the lead the generation gives).
 """
-import argparse
 import csv
 import os
 import re
@@ -33,9 +32,9 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "cases"))
-from caseData import firstHarmonic, gaugeTables, gravity, phaseLine, regularWave, waveNumber  # noqa: E402
+from caseData import caseArguments, firstHarmonic, gaugeTables, gravity, phaseLine, regularWave, waveNumber  # noqa: E402
 
-p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+p = caseArguments(__doc__)
 p.add_argument("case")
 p.add_argument("-o", dest="out")
 a = p.parse_args()

@@ -18,29 +18,18 @@ import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "tests", "cases"))
-from caseData import regularWave, waveProperty  # noqa: E402
+from caseData import caseArguments, regularWave, waveProperty  # noqa: E402
 from readParticles import read, times  # noqa: E402
 
 
 def main(argv):
-    case, xr, every, bound = ".", None, 2, None
-    i = 0
-    while i < len(argv):
-        if argv[i] == "-x":
-            xr = (float(argv[i + 1]), float(argv[i + 2]))
-            i += 3
-        elif argv[i] == "-every":
-            every = int(argv[i + 1])
-            i += 2
-        elif argv[i] == "-bound":
-            bound = float(argv[i + 1])
-            i += 2
-        elif argv[i] in ("-h", "-help"):
-            print(__doc__)
-            return 0
-        else:
-            case = argv[i]
-            i += 1
+    p = caseArguments(__doc__)
+    p.add_argument("case", nargs="?", default=".")
+    p.add_argument("-x", type=float, nargs=2, metavar=("X0", "X1"), dest="xr")
+    p.add_argument("-every", type=int, default=2, metavar="N")
+    p.add_argument("-bound", type=float, metavar="U")
+    a = p.parse_args(argv)
+    case, xr, every, bound = a.case, a.xr, a.every, a.bound
     _, d, H, omega, _ = regularWave(case)
     L = waveProperty(case, "waveLength")
     period = 2 * np.pi / omega

@@ -20,14 +20,13 @@ fit of the SPH field at the gauges from lambda/8 to 1.5 lambda as one progressiv
 first two modes (their kappa from linear theory): the progressive wave's height against the
 target and its phase against the paddle's velocity, done for linear theory's own field too.
 """
-import argparse
 import os
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "cases"))
-from caseData import firstHarmonic, gaugeTables, gravity, regularWave, waveNumber  # noqa: E402
+from caseData import caseArguments, firstHarmonic, gaugeTables, gravity, regularWave, waveNumber  # noqa: E402
 
 
 def evanescentWaveNumbers(omega, d, g, n):
@@ -82,7 +81,7 @@ def splitField(xs, c, k, kappa):
 
 
 def main(argv):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p = caseArguments(__doc__)
     p.add_argument("case")
     p.add_argument("-function", default="gauges")
     p.add_argument("-window", type=float, nargs=2, metavar=("T0", "T1"))

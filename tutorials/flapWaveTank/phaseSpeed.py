@@ -18,25 +18,16 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "cases"))
-from caseData import firstHarmonic, gaugeTables, gravity, phaseLine, waveProperty  # noqa: E402
+from caseData import caseArguments, firstHarmonic, gaugeTables, gravity, phaseLine, waveProperty  # noqa: E402
 
 
 def main(argv):
-    case, window, xmax = ".", None, None
-    i = 0
-    while i < len(argv):
-        if argv[i] == "-window":
-            window = (float(argv[i + 1]), float(argv[i + 2]))
-            i += 3
-        elif argv[i] == "-xmax":
-            xmax = float(argv[i + 1])
-            i += 2
-        elif argv[i] in ("-h", "-help"):
-            print(__doc__)
-            return 0
-        else:
-            case = argv[i]
-            i += 1
+    p = caseArguments(__doc__)
+    p.add_argument("case", nargs="?", default=".")
+    p.add_argument("-window", type=float, nargs=2, metavar=("T0", "T1"))
+    p.add_argument("-xmax", type=float, metavar="X")
+    a = p.parse_args(argv)
+    case, window, xmax = a.case, a.window, a.xmax
     d, H, L = (waveProperty(case, key) for key in ("waterDepth", "waveHeight", "waveLength"))
     if d is None or H is None or L is None:
         sys.exit(f"phaseSpeed: {case}/constant/waveProperties needs waterDepth, waveHeight and waveLength")

@@ -23,14 +23,15 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "cases"))
+from caseData import caseArguments  # noqa: E402
+
 g = 9.81
-args = sys.argv[1:]
-xGauge = None
-if "-gauge" in args:
-    k = args.index("-gauge")
-    xGauge = float(args[k + 1])
-    del args[k:k + 2]
-case = args[0] if args else "."
+parser = caseArguments(__doc__)
+parser.add_argument("case", nargs="?", default=".")
+parser.add_argument("-gauge", type=float, metavar="X")
+options = parser.parse_args()
+case, xGauge = options.case, options.gauge
 
 
 def entry(text, key):
@@ -121,7 +122,6 @@ print(f"trend: dH/dt = {slope:.4g} m/s = {100 * trend:+.3f} % of mean H per 10 p
       f"{'steady' if steady else 'NOT steady'} (|trend| < 1 % per 10 periods)")
 
 # Fluid particles at the first and the last time.
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "cases"))
 try:
     from readParticles import read, times
 except ImportError as err:
