@@ -12,7 +12,17 @@
 // surfaceFraction * max N, 0.9 by default: the first three rows or so) only the part
 // tangent to the surface is kept, dr' = (I - n (x) n) dr with n = - grad C / |grad C|,
 // C = sum_j V_j W_ij, so that no particle is pushed out of the water or into it.
-//   shifting { type deltaPlus; coefficient 1; surfaceFraction 0.9; }
+//   shifting { type deltaPlus; coefficient 1; surfaceFraction 0.9; taylorCorrection yes; }
+// taylorCorrection (default yes): a shifted particle takes the velocity and density of the
+// flow at its new position, to first order (Xu, Stansby & Laurence 2009, sec. 3.3; the
+// delta+-SPH of Sun et al. 2017 puts the same dr . grad terms in its equations),
+//   phi_i <- phi_i + dr_i . grad phi_i,   phi = u, w, rho,
+//   grad phi_i = M_i^-T sum_j (phi_j - phi_i) grad_i W_ij V_j,   M_i = sum_j (r_j - r_i) (x) grad_i W_ij V_j,
+// the gradient exact for a linear field on any support where M_i is invertible (det M_i
+// above 0.25; 1 on a full lattice; below it, in a thin support, the fields are left as
+// they are). Without it (`taylorCorrection no;`, the form before 2026-12-25) a particle
+// carries its velocity to a place where the flow's is another: in the flap tank at
+// lambda/40 that took 14 % of the wave's height by x = lambda (docs/validation.md).
 
 #include <cmath>
 #include <vector>
@@ -78,47 +88,90 @@ inline void shiftParticles(const NeighbourList& nl, ParticleSet& P, SphFields& f
         }
 }
 
-// sum_j [1 + R (W/W(dx))^4] F r_ij V_j (the shift direction) and sum_j F r_ij V_j (the
-// colour gradient), vectorised.
+// sum_j [1 + R (W/W(dx))^4] F r_ij V_j (the shift direction), sum_j F r_ij V_j (the
+// colour gradient), and for the Taylor correction the moments M_i and the differences
+// sum_j (phi_j - phi_i) grad_i W_ij V_j of u, w and rho; vectorised.
 struct DeltaPlusShiftingTerm
 {
-    static constexpr int sums = 4;
+    static constexpr int sums = 14;
     const double* V = nullptr;
+    const double* u = nullptr;
+    const double* w = nullptr;
+    const double* rho = nullptr;
     double invWdx = 0, R = 0.2;
-    double* out = nullptr;      // 4 per particle
+    double* out = nullptr;      // `sums` per particle
 
     struct Local
     {
         const double* __restrict V;
-        double invWdx, R;
-        void start(double* s) const { s[0] = s[1] = s[2] = s[3] = 0; }
+        const double* __restrict u;
+        const double* __restrict w;
+        const double* __restrict rho;
+        double ui, wi, rhoi, invWdx, R;
+        void start(double* s) const
+        {
+            for (int k = 0; k < sums; ++k) s[k] = 0;
+        }
         void pair(double* s, const Pair& p) const
         {
             const double q = p.W * invWdx, q2 = q * q;
             const double g = p.F * V[p.j];
-            const double a = (1.0 + R * q2 * q2) * g;
-            s[0] += a * p.ex;
-            s[1] += a * p.ez;
-            s[2] += g * p.ex;
-            s[3] += g * p.ez;
+            const double gx = g * p.ex, gz = g * p.ez;      // grad_i W_ij V_j
+            const double a = 1.0 + R * q2 * q2;
+            s[0] += a * gx;
+            s[1] += a * gz;
+            s[2] += gx;
+            s[3] += gz;
+            // M_ab = sum (r_j - r_i)_a (grad_i W V)_b, r_j - r_i = -(ex, ez)
+            s[4] -= p.ex * gx;
+            s[5] -= p.ex * gz;
+            s[6] -= p.ez * gx;
+            s[7] -= p.ez * gz;
+            const double du = u[p.j] - ui, dw = w[p.j] - wi, dr = rho[p.j] - rhoi;
+            s[8] += du * gx;
+            s[9] += du * gz;
+            s[10] += dw * gx;
+            s[11] += dw * gz;
+            s[12] += dr * gx;
+            s[13] += dr * gz;
         }
     };
-    Local at(std::size_t) const { return {V, invWdx, R}; }
+    Local at(std::size_t i) const { return {V, u, w, rho, u[i], w[i], rho[i], invWdx, R}; }
     void finish(std::size_t i, const double* s, const CorrectionMatrix&) const
     {
-        for (int k = 0; k < sums; ++k) out[4 * i + k] = s[k];
+        for (int k = 0; k < sums; ++k) out[sums * i + k] = s[k];
     }
 };
+
+// The first-order gradient grad phi = M^-T b of the sums above (M at s[4..7], b = the two
+// components of sum_j (phi_j - phi_i) grad_i W_ij V_j); false where det M <= limit.
+inline bool taylorGradients(const double* s, double limit, double (&gradient)[3][2])
+{
+    const double m00 = s[4], m01 = s[5], m10 = s[6], m11 = s[7];
+    const double det = m00 * m11 - m01 * m10;
+    if (!(det > limit)) return false;
+    // M^T = [[m00 m10] [m01 m11]]; (M^T)^-1 = [[m11 -m10] [-m01 m00]] / det
+    for (int f = 0; f < 3; ++f)
+    {
+        const double bx = s[8 + 2 * f], bz = s[9 + 2 * f];
+        gradient[f][0] = (m11 * bx - m10 * bz) / det;
+        gradient[f][1] = (-m01 * bx + m00 * bz) / det;
+    }
+    return true;
+}
 
 // scale = C CFL Ma (2h)^2; surfaceNeighbours = surfaceFraction * max N.
 template<class Kernel>
 void shiftParticlesDeltaPlus(const Kernel& kernel, const NeighbourList& nl, ParticleSet& P, SphFields& f, double dx,
-                             double scale, double surfaceNeighbours)
+                             double scale, double surfaceNeighbours, bool taylorCorrection)
 {
+    constexpr int m = DeltaPlusShiftingTerm::sums;
+    constexpr double determinantLimit = 0.25;
     const std::size_t n = P.size();
     std::vector<double>& sums = f.passSums;     // kept between steps: no allocation per step
-    sums.resize(4 * n);
-    const DeltaPlusShiftingTerm shifting{f.V.data(), 1.0 / kernel.W(dx), 0.2, sums.data()};
+    sums.resize(m * n);
+    const DeltaPlusShiftingTerm shifting{f.V.data(), P.u.data(), P.w.data(), P.rho.data(),
+                                         1.0 / kernel.W(dx), 0.2, sums.data()};
     forEachNeighbourhood(
         nl, n,
         [&](ParticleNeighbours& nb) {
@@ -130,7 +183,7 @@ void shiftParticlesDeltaPlus(const Kernel& kernel, const NeighbourList& nl, Part
     for (std::size_t i = 0; i < n; ++i)
     {
         if (P.type[i] != std::uint8_t(ParticleType::fluid)) continue;
-        const double* s = sums.data() + 4 * i;
+        const double* s = sums.data() + m * i;
         double sx = -scale * s[0], sz = -scale * s[1];
         if (double(f.N[i]) < surfaceNeighbours)
         {
@@ -145,6 +198,13 @@ void shiftParticlesDeltaPlus(const Kernel& kernel, const NeighbourList& nl, Part
         }
         P.x[i] += sx;
         P.z[i] += sz;
+        double g[3][2];
+        if (taylorCorrection && taylorGradients(s, determinantLimit, g))
+        {
+            P.u[i] += sx * g[0][0] + sz * g[0][1];
+            P.w[i] += sx * g[1][0] + sz * g[1][1];
+            P.rho[i] += sx * g[2][0] + sz * g[2][1];
+        }
     }
 }
 

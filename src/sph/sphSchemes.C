@@ -157,6 +157,7 @@ const Registry<ShiftingScheme(D)>& shiftings()
             sh.shiftFreeSurface = true;     // tangentially: see shifting.H
             sh.coefficient = sd.getOrDefault<double>("coefficient", 1.0);
             sh.surfaceFraction = sd.getOrDefault<double>("surfaceFraction", 0.9);
+            sh.taylorCorrection = sd.getOrDefault<bool>("taylorCorrection", true);
             if (!(sh.coefficient > 0 && sh.coefficient <= 5)) sd.error("coefficient", "must be in (0, 5] (1 in Sun et al. 2017)");
             if (!(sh.surfaceFraction > 0 && sh.surfaceFraction <= 1))
                 sd.error("surfaceFraction", "must be in (0, 1] (a fraction of the largest neighbour count)");
@@ -472,7 +473,10 @@ std::string SphSchemes::summary() const
     os << "\n    shifting                      ";
     if (shifting.enabled)
         os << shifting.type << ", coefficient " << shifting.coefficient
-           << (shifting.type == "xu" && shifting.shiftFreeSurface ? ", free surface too" : "");
+           << (shifting.type == "xu" && shifting.shiftFreeSurface ? ", free surface too" : "")
+           << (shifting.type == "deltaPlus" ? (shifting.taylorCorrection ? ", Taylor-corrected u, w, rho"
+                                                                          : ", no Taylor correction")
+                                            : "");
     else
         os << "none";
     os << "\n    wallTreatment                 " << wallTreatment->describe()

@@ -99,6 +99,7 @@ struct ShiftingScheme
     bool enabled = false;
     std::string type = "xu";          // xu | deltaPlus (shifting.H)
     double surfaceFraction = 0.9;     // deltaPlus: tangential only where N_i < this * max_k N_k
+    bool taylorCorrection = true;     // deltaPlus: u, w, rho follow the shift to first order
     double coefficient = 0.04;        // beta of physics.md eq. 17
     bool shiftFreeSurface = false;
     double fullSupportFraction = 0.65;   // spare particles with N_i < this * max_k N_k

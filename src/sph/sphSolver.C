@@ -177,7 +177,8 @@ const ShiftingStageRegistry& shiftingStages()
                                      support * support;
                 std::visit([&](const auto& kernel) {
                     shiftParticlesDeltaPlus(kernel, s->neighbours(), c.particles, c.fields, s->dx(), scale,
-                                            sh.surfaceFraction * double(s->largestNeighbourCount()));
+                                            sh.surfaceFraction * double(s->largestNeighbourCount()),
+                                            sh.taylorCorrection);
                 }, s->kernel());
             });
         });
@@ -393,10 +394,8 @@ void SphSolver::evaluateRates(bool filterDensity)
             c.blendNeighbours = c.blendFraction * full;
         }
     }, schemes_.gradientCorrection);
-    if (const auto* hp = std::get_if<BonetLokHighPassContinuityCorrection>(&schemes_.gradientCorrection))
-    {
+    if (std::holds_alternative<BonetLokHighPassContinuityCorrection>(schemes_.gradientCorrection))
         f_.continuityCorrectionMean = P_.continuityCorrectionMean.data();
-    }
     const bool boundaryContinuity = schemes_.wallTreatment->integratesDensity();
     const bool continuityGhostVelocity = schemes_.wallTreatment->continuitySeesGhostVelocity();
     std::visit(

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "freeSurface.H"
@@ -142,4 +144,62 @@ TEST(Shifting, freeSurfaceAndWallsAreSpared)
         else if (all.nb.f.freeSurface[i]) flaggedMoved += !still;
     }
     EXPECT_EQ(flaggedMoved, flagged);
+}
+
+// delta+ shifting's Taylor correction (shifting.H): in a linear flow field a shifted particle
+// takes the field's u, w and rho at its new place, in the interior and in the rows under
+// the free surface (where M_i is far from I but invertible); without the correction it
+// keeps its old values. Wendland C2, h = 2 dx (the default's kernel).
+TEST(Shifting, deltaPlusTaylorCorrectionGivesAShiftedParticleTheLinearFieldAtItsNewPlace)
+{
+    const WendlandC2Kernel k(2.0 * dx);
+    const auto field = [](double x, double z) {
+        return std::array<double, 3>{0.3 + 40.0 * x - 25.0 * z, -0.1 + 15.0 * x + 30.0 * z,
+                                     1000.0 * (1.0 + 2.0 * x - 3.0 * z)};
+    };
+    for (const bool taylor : {true, false})
+    {
+        ParticleSet P = latticeBlock(nx, nz, dx, 0.15);     // disordered: every particle shifts
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            const auto v = field(P.x[i], P.z[i]);
+            P.u[i] = v[0];
+            P.w[i] = v[1];
+            P.rho[i] = v[2];
+        }
+        Neighbourhood nb;
+        nb.build(P, k.support());
+        const auto nMax = pairPasses::kernelSums<WendlandC2Kernel, NoDensityFilter>(k, nb.nl, P, nb.f);
+        const ParticleSet before = P;
+        const double scale = 0.4 * 0.05 * 4 * k.support() * k.support();     // C CFL Ma (2h)^2 at Ma 0.05
+        shiftParticlesDeltaPlus(k, nb.nl, P, nb.f, dx, scale, 0.9 * double(nMax), taylor);
+        int checked = 0, underSurface = 0;
+        double largestShift = 0;
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            const double sx = P.x[i] - before.x[i], sz = P.z[i] - before.z[i];
+            largestShift = std::max(largestShift, std::hypot(sx, sz));
+            // Sites whose support stays inside the block in x and under it at the bottom;
+            // the top rows (the free surface side) included, down to two rows from the top.
+            const double m = k.support() + 0.3 * dx;
+            if (!(P.x[i] > m && P.x[i] < nx * dx - m && P.z[i] > m && P.z[i] < (nz - 2) * dx)) continue;
+            if (std::hypot(sx, sz) < 1e-4 * dx) continue;
+            const auto now = field(P.x[i], P.z[i]), was = field(before.x[i], before.z[i]);
+            ++checked;
+            if (P.z[i] > nz * dx - k.support()) ++underSurface;
+            for (int c = 0; c < 3; ++c)
+            {
+                const double got = c == 0 ? P.u[i] : c == 1 ? P.w[i] : P.rho[i];
+                const double moved = std::abs(now[c] - was[c]);
+                if (taylor)
+                    EXPECT_NEAR(got, now[c], 1e-9 * moved + 1e-12 * std::abs(now[c]))
+                        << "component " << c << " of particle " << i;
+                else
+                    EXPECT_NEAR(got, was[c], 1e-12 * std::abs(was[c])) << "component " << c << " of particle " << i;
+            }
+        }
+        EXPECT_GT(largestShift, 1e-3 * dx);
+        EXPECT_GT(checked, 100);
+        EXPECT_GT(underSurface, 10);
+    }
 }
