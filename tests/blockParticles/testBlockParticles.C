@@ -638,7 +638,7 @@ TEST(BlockParticles, flapTankMakeCaseRefusesBadOptionsAndWritesNothing)
     const std::vector<std::pair<std::string, std::string>> bad = {
         {"0.25 -resolution abc", "-resolution must be a positive number, not 'abc'"},
         {"0.25 -steepness 0", "-steepness must be a positive number, not '0'"},
-        {"0.25 -preset papr", "-preset must be default or paper, not 'papr'"},
+        {"0.25 -preset papr", "-preset must be one of: default paper; not 'papr'"},
         {"0.25 -resolutoin 50", "unknown option -resolutoin"},
         {"zero", "LAMBDA must be a positive number, not 'zero'"},
     };

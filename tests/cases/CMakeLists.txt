@@ -43,3 +43,10 @@ add_test(NAME flapWaveTank_nearField
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/checkNearField.py ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR}/tests/cases/nearField)
 set_tests_properties(flapWaveTank_nearField PROPERTIES TIMEOUT 120 LABELS case)
+
+# The tutorials' makeCase options: -help, bad values, misspelt options and missing values
+# refused before a folder is written (etc/caseOptions).
+add_test(NAME tutorials_makeCaseOptions
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkMakeCaseOptions.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/tests/cases/makeCaseOptions)
+set_tests_properties(tutorials_makeCaseOptions PROPERTIES TIMEOUT 120 LABELS case)

@@ -1,0 +1,31 @@
+#!/bin/bash
+# checkMakeCaseOptions.sh SRC WORK: every tutorial's makeCase, run from another folder:
+# -help prints its usage and succeeds; a bad value, a misspelt option and a missing value
+# are refused with their name and write no case; the defaults write one.
+set -u
+src="$1"; work="$2"; fails=0
+rm -rf "$work"; mkdir -p "$work"; cd "$work"
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+expectRefused() {   # NAME MESSAGE ARGS...
+    local name="$1" message="$2"; shift 2
+    local out; out=$("$script" "$@" -o "$work/$name" 2>&1); local rc=$?
+    [ $rc -ne 0 ] || fail "$tutorial $*: status 0"
+    [[ "$out" == *"$message"* ]] || fail "$tutorial $*: no '$message' in: $out"
+    [ ! -e "$work/$name" ] || fail "$tutorial $*: a case was written"
+}
+for tutorial in absorbingTank flapWaveTank focusedWave irregularWaves pistonTank; do
+    script="$src/tutorials/$tutorial/makeCase"
+    lambda=0.5; [ $tutorial = flapWaveTank ] && lambda=0.25
+    out=$("$script" -help 2>&1) || fail "$tutorial -help: status $?"
+    [[ "$out" == *"./makeCase"*"-resolution"* ]] || fail "$tutorial -help: no usage in: ${out:0:200}"
+    expectRefused bad "-resolution must be a positive number, not '2x'" $lambda -resolution 2x
+    expectRefused zero "-resolution must be a positive number, not '0'" $lambda -resolution 0
+    expectRefused typo "unknown option -resolutoin" $lambda -resolutoin 30
+    out=$("$script" $lambda -resolution 2>&1) && fail "$tutorial -resolution with no value: status 0"
+    [[ "$out" == *"option -resolution needs a value"* ]] || fail "$tutorial -resolution with no value: $out"
+    "$script" $lambda -o "$work/good_$tutorial" > /dev/null 2>&1 || fail "$tutorial: the defaults failed"
+    [ -f "$work/good_$tutorial/system/sphSchemes" ] && [ -d "$work/good_$tutorial/constant" ] ||
+        fail "$tutorial: the defaults wrote no case"
+done
+[ $fails -eq 0 ] && echo "checkMakeCaseOptions: passed (5 tutorials)"
+exit $((fails > 0))
