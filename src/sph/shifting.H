@@ -89,11 +89,13 @@ inline void shiftParticles(const NeighbourList& nl, ParticleSet& P, SphFields& f
 }
 
 // sum_j [1 + R (W/W(dx))^4] F r_ij V_j (the shift direction), sum_j F r_ij V_j (the
-// colour gradient), and for the Taylor correction the moments M_i and the differences
-// sum_j (phi_j - phi_i) grad_i W_ij V_j of u, w and rho; vectorised.
+// colour gradient), and for the Taylor correction (Taylor: the sums are chosen before the
+// loop, four without it) the moments M_i and the differences sum_j (phi_j - phi_i)
+// grad_i W_ij V_j of u, w and rho; vectorised.
+template<bool Taylor>
 struct DeltaPlusShiftingTerm
 {
-    static constexpr int sums = 14;
+    static constexpr int sums = Taylor ? 14 : 4;
     const double* V = nullptr;
     const double* u = nullptr;
     const double* w = nullptr;
@@ -117,23 +119,26 @@ struct DeltaPlusShiftingTerm
             const double q = p.W * invWdx, q2 = q * q;
             const double g = p.F * V[p.j];
             const double gx = g * p.ex, gz = g * p.ez;      // grad_i W_ij V_j
-            const double a = 1.0 + R * q2 * q2;
-            s[0] += a * gx;
-            s[1] += a * gz;
+            const double a = (1.0 + R * q2 * q2) * g;
+            s[0] += a * p.ex;
+            s[1] += a * p.ez;
             s[2] += gx;
             s[3] += gz;
-            // M_ab = sum (r_j - r_i)_a (grad_i W V)_b, r_j - r_i = -(ex, ez)
-            s[4] -= p.ex * gx;
-            s[5] -= p.ex * gz;
-            s[6] -= p.ez * gx;
-            s[7] -= p.ez * gz;
-            const double du = u[p.j] - ui, dw = w[p.j] - wi, dr = rho[p.j] - rhoi;
-            s[8] += du * gx;
-            s[9] += du * gz;
-            s[10] += dw * gx;
-            s[11] += dw * gz;
-            s[12] += dr * gx;
-            s[13] += dr * gz;
+            if constexpr (Taylor)
+            {
+                // M_ab = sum (r_j - r_i)_a (grad_i W V)_b, r_j - r_i = -(ex, ez)
+                s[4] -= p.ex * gx;
+                s[5] -= p.ex * gz;
+                s[6] -= p.ez * gx;
+                s[7] -= p.ez * gz;
+                const double du = u[p.j] - ui, dw = w[p.j] - wi, dr = rho[p.j] - rhoi;
+                s[8] += du * gx;
+                s[9] += du * gz;
+                s[10] += dw * gx;
+                s[11] += dw * gz;
+                s[12] += dr * gx;
+                s[13] += dr * gz;
+            }
         }
     };
     Local at(std::size_t i) const { return {V, u, w, rho, u[i], w[i], rho[i], invWdx, R}; }
@@ -160,17 +165,16 @@ inline bool taylorGradients(const double* s, double limit, double (&gradient)[3]
     return true;
 }
 
-// scale = C CFL Ma (2h)^2; surfaceNeighbours = surfaceFraction * max N.
-template<class Kernel>
-void shiftParticlesDeltaPlus(const Kernel& kernel, const NeighbourList& nl, ParticleSet& P, SphFields& f, double dx,
-                             double scale, double surfaceNeighbours, bool taylorCorrection)
+template<bool Taylor, class Kernel>
+void shiftParticlesDeltaPlusWith(const Kernel& kernel, const NeighbourList& nl, ParticleSet& P, SphFields& f,
+                                 double dx, double scale, double surfaceNeighbours)
 {
-    constexpr int m = DeltaPlusShiftingTerm::sums;
+    constexpr int m = DeltaPlusShiftingTerm<Taylor>::sums;
     constexpr double determinantLimit = 0.25;
     const std::size_t n = P.size();
     std::vector<double>& sums = f.passSums;     // kept between steps: no allocation per step
     sums.resize(m * n);
-    const DeltaPlusShiftingTerm shifting{f.V.data(), P.u.data(), P.w.data(), P.rho.data(),
+    const DeltaPlusShiftingTerm<Taylor> shifting{f.V.data(), P.u.data(), P.w.data(), P.rho.data(),
                                          1.0 / kernel.W(dx), 0.2, sums.data()};
     forEachNeighbourhood(
         nl, n,
@@ -198,14 +202,28 @@ void shiftParticlesDeltaPlus(const Kernel& kernel, const NeighbourList& nl, Part
         }
         P.x[i] += sx;
         P.z[i] += sz;
-        double g[3][2];
-        if (taylorCorrection && taylorGradients(s, determinantLimit, g))
+        if constexpr (Taylor)
         {
-            P.u[i] += sx * g[0][0] + sz * g[0][1];
-            P.w[i] += sx * g[1][0] + sz * g[1][1];
-            P.rho[i] += sx * g[2][0] + sz * g[2][1];
+            double g[3][2];
+            if (taylorGradients(s, determinantLimit, g))
+            {
+                P.u[i] += sx * g[0][0] + sz * g[0][1];
+                P.w[i] += sx * g[1][0] + sz * g[1][1];
+                P.rho[i] += sx * g[2][0] + sz * g[2][1];
+            }
         }
     }
+}
+
+// scale = C CFL Ma (2h)^2; surfaceNeighbours = surfaceFraction * max N.
+template<class Kernel>
+void shiftParticlesDeltaPlus(const Kernel& kernel, const NeighbourList& nl, ParticleSet& P, SphFields& f, double dx,
+                             double scale, double surfaceNeighbours, bool taylorCorrection)
+{
+    if (taylorCorrection)
+        shiftParticlesDeltaPlusWith<true>(kernel, nl, P, f, dx, scale, surfaceNeighbours);
+    else
+        shiftParticlesDeltaPlusWith<false>(kernel, nl, P, f, dx, scale, surfaceNeighbours);
 }
 
 } // namespace swf
