@@ -17,8 +17,8 @@
 // flow at its new position, to first order (Xu, Stansby & Laurence 2009, sec. 3.3; the
 // delta+-SPH of Sun et al. 2017 puts the same dr . grad terms in its equations),
 //   phi_i <- phi_i + dr_i . grad phi_i,   phi = u, w, rho,
-//   grad phi_i = M_i^-T sum_j (phi_j - phi_i) grad_i W_ij V_j,   M_i = sum_j (r_j - r_i) (x) grad_i W_ij V_j,
-// the gradient exact for a linear field on any support where M_i is invertible (det M_i
+//   grad phi_i = M_i^-1 sum_j (phi_j - phi_i) grad_i W_ij V_j,   M_i = sum_j (r_j - r_i) (x) grad_i W_ij V_j,
+// (M_i symmetric for a radial kernel: the moments of eq. 14, applied as L_i is there) the gradient exact for a linear field on any support where M_i is invertible (det M_i
 // above 0.25; 1 on a full lattice; below it, in a thin support, the fields are left as
 // they are). Without it (`taylorCorrection no;`, the form before 2026-12-25) a particle
 // carries its velocity to a place where the flow's is another: in the flap tank at
@@ -95,7 +95,7 @@ inline void shiftParticles(const NeighbourList& nl, ParticleSet& P, SphFields& f
 template<bool Taylor>
 struct DeltaPlusShiftingTerm
 {
-    static constexpr int sums = Taylor ? 14 : 4;
+    static constexpr int sums = Taylor ? 13 : 4;
     const double* V = nullptr;
     const double* u = nullptr;
     const double* w = nullptr;
@@ -126,18 +126,17 @@ struct DeltaPlusShiftingTerm
             s[3] += gz;
             if constexpr (Taylor)
             {
-                // M_ab = sum (r_j - r_i)_a (grad_i W V)_b, r_j - r_i = -(ex, ez)
+                // M = sum (r_j - r_i) (x) grad_i W V = -sum V F r_ij (x) r_ij: xx, xz, zz
                 s[4] -= p.ex * gx;
                 s[5] -= p.ex * gz;
-                s[6] -= p.ez * gx;
-                s[7] -= p.ez * gz;
+                s[6] -= p.ez * gz;
                 const double du = u[p.j] - ui, dw = w[p.j] - wi, dr = rho[p.j] - rhoi;
-                s[8] += du * gx;
-                s[9] += du * gz;
-                s[10] += dw * gx;
-                s[11] += dw * gz;
-                s[12] += dr * gx;
-                s[13] += dr * gz;
+                s[7] += du * gx;
+                s[8] += du * gz;
+                s[9] += dw * gx;
+                s[10] += dw * gz;
+                s[11] += dr * gx;
+                s[12] += dr * gz;
             }
         }
     };
@@ -148,19 +147,19 @@ struct DeltaPlusShiftingTerm
     }
 };
 
-// The first-order gradient grad phi = M^-T b of the sums above (M at s[4..7], b = the two
-// components of sum_j (phi_j - phi_i) grad_i W_ij V_j); false where det M <= limit.
+// The first-order gradient grad phi = M^-1 b of the sums above (M at s[4..6] as xx, xz, zz;
+// b = sum_j (phi_j - phi_i) grad_i W_ij V_j at s[7..12], two components per field), applied
+// as the kernel gradient correction applies L_i; false where det M <= limit.
 inline bool taylorGradients(const double* s, double limit, double (&gradient)[3][2])
 {
-    const double m00 = s[4], m01 = s[5], m10 = s[6], m11 = s[7];
-    const double det = m00 * m11 - m01 * m10;
+    const double Mxx = s[4], Mxz = s[5], Mzz = s[6];
+    const double det = Mxx * Mzz - Mxz * Mxz;
     if (!(det > limit)) return false;
-    // M^T = [[m00 m10] [m01 m11]]; (M^T)^-1 = [[m11 -m10] [-m01 m00]] / det
     for (int f = 0; f < 3; ++f)
     {
-        const double bx = s[8 + 2 * f], bz = s[9 + 2 * f];
-        gradient[f][0] = (m11 * bx - m10 * bz) / det;
-        gradient[f][1] = (-m01 * bx + m00 * bz) / det;
+        gradient[f][0] = s[7 + 2 * f];
+        gradient[f][1] = s[8 + 2 * f];
+        applyCorrection(Mzz / det, -Mxz / det, Mxx / det, gradient[f][0], gradient[f][1]);
     }
     return true;
 }
