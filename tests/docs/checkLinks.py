@@ -23,21 +23,27 @@ def anchor(heading):
     return a.replace(" ", "-")
 
 
-def headings(path):
-    seen, out = {}, set()
+def prose_lines(path):
+    """(line number, line) of PATH outside ``` and ~~~ fences."""
     fenced = False
     with open(path, encoding="utf-8") as f:
-        for line in f:
+        for number, line in enumerate(f, 1):
             if FENCE.match(line):
                 fenced = not fenced
-                continue
-            m = None if fenced else re.match(r"^#{1,6}\s+(.*?)\s*#*\s*$", line)
-            if not m:
-                continue
-            a = anchor(m.group(1))
-            n = seen.get(a, 0)
-            out.add(a if n == 0 else "%s-%d" % (a, n))
-            seen[a] = n + 1
+            elif not fenced:
+                yield number, line
+
+
+def headings(path):
+    seen, out = {}, set()
+    for _, line in prose_lines(path):
+        m = re.match(r"^#{1,6}\s+(.*?)\s*#*\s*$", line)
+        if not m:
+            continue
+        a = anchor(m.group(1))
+        n = seen.get(a, 0)
+        out.add(a if n == 0 else "%s-%d" % (a, n))
+        seen[a] = n + 1
     return out
 
 
@@ -45,28 +51,21 @@ def broken_links(root, files):
     cache, bad = {}, []
     for rel in files:
         path = os.path.join(root, rel)
-        fenced = False
-        with open(path, encoding="utf-8") as f:
-            for number, line in enumerate(f, 1):
-                if FENCE.match(line):
-                    fenced = not fenced
+        for number, line in prose_lines(path):
+            for target in LINK.findall(line):
+                if re.match(r"^[a-z]+:", target):      # http:, https:, mailto:
                     continue
-                if fenced:
+                name, _, frag = target.partition("#")
+                dest = os.path.normpath(os.path.join(os.path.dirname(path), name)) if name else path
+                if not os.path.exists(dest):
+                    bad.append("%s:%d: %s: no file %s" % (rel, number, target, os.path.relpath(dest, root)))
                     continue
-                for target in LINK.findall(line):
-                    if re.match(r"^[a-z]+:", target):      # http:, https:, mailto:
-                        continue
-                    name, _, frag = target.partition("#")
-                    dest = os.path.normpath(os.path.join(os.path.dirname(path), name)) if name else path
-                    if not os.path.exists(dest):
-                        bad.append("%s:%d: %s: no file %s" % (rel, number, target, os.path.relpath(dest, root)))
-                        continue
-                    if frag and dest.endswith(".md"):
-                        if dest not in cache:
-                            cache[dest] = headings(dest)
-                        if frag not in cache[dest]:
-                            bad.append("%s:%d: %s: no heading #%s in %s" % (rel, number, target, frag,
-                                                                          os.path.relpath(dest, root)))
+                if frag and dest.endswith(".md"):
+                    if dest not in cache:
+                        cache[dest] = headings(dest)
+                    if frag not in cache[dest]:
+                        bad.append("%s:%d: %s: no heading #%s in %s" % (rel, number, target, frag,
+                                                                      os.path.relpath(dest, root)))
     return bad
 
 
