@@ -630,29 +630,3 @@ TEST(BlockParticles, dxAdjustedSoThatTheFluidFillsToItsTop)
     EXPECT_NE(c.out().find("using dx = 1.06 m (5 rows)"), std::string::npos) << c.out();
     EXPECT_NE(c.out().find("Still-water level z = 5.3 m"), std::string::npos) << c.out();
 }
-
-// The flap tank's makeCase: -help prints the usage and succeeds; a bad option or value is
-// refused with its name, a non-zero status and no case folder written.
-TEST(BlockParticles, flapTankMakeCaseRefusesBadOptionsAndWritesNothing)
-{
-    const std::vector<std::pair<std::string, std::string>> bad = {
-        {"0.25 -resolution abc", "-resolution must be a positive number, not 'abc'"},
-        {"0.25 -steepness 0", "-steepness must be a positive number, not '0'"},
-        {"0.25 -preset papr", "-preset must be one of: default paper; not 'papr'"},
-        {"0.25 -resolutoin 50", "unknown option -resolutoin"},
-        {"zero", "LAMBDA must be a positive number, not 'zero'"},
-    };
-    for (const auto& [args, message] : bad)
-    {
-        TempCase c;
-        EXPECT_NE(c.makeFlapTank(args), 0) << args;
-        const std::string log = readFile(c.dir().parent_path() / "makeCase.log");
-        EXPECT_NE(log.find(message), std::string::npos) << args << ": " << log;
-        EXPECT_FALSE(fs::exists(c.dir())) << args << ": a case was written";
-    }
-    TempCase c;
-    EXPECT_EQ(c.makeFlapTank("-help"), 0);
-    EXPECT_NE(readFile(c.dir().parent_path() / "makeCase.log").find("./makeCase LAMBDA [-resolution N]"),
-              std::string::npos);
-    EXPECT_FALSE(fs::exists(c.dir()));
-}

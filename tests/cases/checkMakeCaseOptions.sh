@@ -1,7 +1,8 @@
 #!/bin/bash
 # checkMakeCaseOptions.sh SRC WORK: every tutorial's makeCase, run from another folder:
-# -help prints its usage and succeeds; a bad value, a misspelt option and a missing value
-# are refused with their name and write no case; the defaults write one.
+# -help prints its usage and succeeds; a bad value, a misspelt option, a missing value and
+# (the flap tank) a bad wavelength or preset are refused with their name and write no case;
+# the defaults write one.
 set -u
 src="$1"; work="$2"; fails=0
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
@@ -27,5 +28,10 @@ for tutorial in absorbingTank flapWaveTank focusedWave irregularWaves pistonTank
     [ -f "$work/good_$tutorial/system/sphSchemes" ] && [ -d "$work/good_$tutorial/constant" ] ||
         fail "$tutorial: the defaults wrote no case"
 done
+# The flap tank's own: its wavelength is required and checked, and its -preset.
+script="$src/tutorials/flapWaveTank/makeCase"; tutorial=flapWaveTank
+expectRefused lambdaWord "LAMBDA must be a positive number, not 'zero'" zero
+expectRefused steepness "-steepness must be a positive number, not '0'" 0.25 -steepness 0
+expectRefused preset "-preset must be one of: default paper; not 'papr'" 0.25 -preset papr
 [ $fails -eq 0 ] && echo "checkMakeCaseOptions: passed (5 tutorials)"
 exit $((fails > 0))
